@@ -1,0 +1,249 @@
+//! Writing a run's files: trace.csv, summary.json and the figures, atomically.
+//!
+//! Everything is written into a fresh temporary directory beside the target, which then
+//! replaces the target in one rename: a failed run leaves no half-written files, and the
+//! previous results stay until new ones are complete.
+
+use crate::plot::{write_figure, Figure};
+use anyhow::{Context, Result};
+use std::path::Path;
+use tripsim::scenario::Scenario;
+use tripsim::simulation::Simulation;
+use tripsim::two_mass::ModelReport;
+
+/// Columns of trace.csv, in order.
+pub const TRACE_COLUMNS: [&str; 18] = [
+    "t_s",
+    "x_m",
+    "y_m",
+    "vx_m_s",
+    "vy_m_s",
+    "ax_m_s2",
+    "ay_m_s2",
+    "hook_load_N",
+    "tension_top_N",
+    "tension_bottom_N",
+    "guide_friction_N",
+    "bha_friction_N",
+    "mud_force_N",
+    "swab_pressure_Pa",
+    "block_command_m",
+    "top_stuck",
+    "bha_stuck",
+    "gel_broken",
+];
+
+pub fn write_run(
+    out: &Path,
+    scenario: &Scenario,
+    model: &ModelReport,
+    sim: &Simulation,
+) -> Result<()> {
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent)
+        .with_context(|| format!("cannot create {}", parent.display()))?;
+    let tmp = tempfile::Builder::new()
+        .prefix(".tripsim-out-")
+        .tempdir_in(&parent)
+        .with_context(|| {
+            format!(
+                "cannot create a temporary directory in {}",
+                parent.display()
+            )
+        })?;
+    write_trace(&tmp.path().join("trace.csv"), sim)?;
+    write_summary(&tmp.path().join("summary.json"), scenario, model, sim)?;
+    write_figures(tmp.path(), sim)?;
+    // Swap in the new results.
+    let staged = tmp.keep();
+    let old = parent.join(format!(
+        ".tripsim-old-{}",
+        out.file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    ));
+    if out.exists() {
+        if old.exists() {
+            std::fs::remove_dir_all(&old).ok();
+        }
+        std::fs::rename(out, &old)
+            .with_context(|| format!("cannot move the old {} aside", out.display()))?;
+    }
+    if let Err(e) = std::fs::rename(&staged, out) {
+        std::fs::remove_dir_all(&staged).ok();
+        if old.exists() {
+            std::fs::rename(&old, out).ok();
+        }
+        return Err(e).with_context(|| format!("cannot move the results to {}", out.display()));
+    }
+    if old.exists() {
+        std::fs::remove_dir_all(&old).ok();
+    }
+    Ok(())
+}
+
+fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
+    let tr = &sim.trace;
+    let mut w =
+        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    w.write_record(TRACE_COLUMNS)?;
+    let flag = |b: bool| if b { "1" } else { "0" };
+    for i in 0..tr.len() {
+        let nums = [
+            tr.t_s[i],
+            tr.x_m[i],
+            tr.y_m[i],
+            tr.vx_m_s[i],
+            tr.vy_m_s[i],
+            tr.ax_m_s2[i],
+            tr.ay_m_s2[i],
+            tr.hook_load_n[i],
+            tr.tension_top_n[i],
+            tr.tension_bottom_n[i],
+            tr.guide_friction_n[i],
+            tr.bha_friction_n[i],
+            tr.mud_force_n[i],
+            tr.swab_pressure_pa[i],
+            tr.block_command_m[i],
+        ];
+        // Adding 0.0 turns -0 into 0.
+        let mut rec: Vec<String> = nums.iter().map(|v| format!("{}", v + 0.0)).collect();
+        rec.push(flag(tr.top_stuck[i]).into());
+        rec.push(flag(tr.bha_stuck[i]).into());
+        rec.push(flag(tr.gel_broken[i]).into());
+        w.write_record(&rec)?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// Spell SI unit suffixes as the units are written: `_n` -> `_N`, `_pa` -> `_Pa`, ...
+fn unit_case(key: &str) -> String {
+    const SUFFIXES: [(&str, &str); 7] = [
+        ("_n_s_m", "_N_s_m"),
+        ("_n_m", "_N_m"),
+        ("_pa_s", "_Pa_s"),
+        ("_n", "_N"),
+        ("_pa", "_Pa"),
+        ("_j", "_J"),
+        ("_hz", "_Hz"),
+    ];
+    for (from, to) in SUFFIXES {
+        if let Some(stem) = key.strip_suffix(from) {
+            return format!("{stem}{to}");
+        }
+    }
+    key.to_string()
+}
+
+fn unit_keys(v: serde_json::Value) -> serde_json::Value {
+    match v {
+        serde_json::Value::Object(map) => serde_json::Value::Object(
+            map.into_iter()
+                .map(|(k, v)| (unit_case(&k), unit_keys(v)))
+                .collect(),
+        ),
+        serde_json::Value::Array(a) => {
+            serde_json::Value::Array(a.into_iter().map(unit_keys).collect())
+        }
+        other => other,
+    }
+}
+
+fn write_summary(
+    path: &Path,
+    scenario: &Scenario,
+    model: &ModelReport,
+    sim: &Simulation,
+) -> Result<()> {
+    let mut doc = serde_json::to_value(&sim.summary)?;
+    let obj = doc
+        .as_object_mut()
+        .expect("the summary serialises to an object");
+    obj.insert("model".into(), serde_json::to_value(model)?);
+    obj.insert("scenario".into(), serde_json::to_value(scenario)?);
+    let text = serde_json::to_string_pretty(&unit_keys(doc))?;
+    std::fs::write(path, text + "\n")
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
+    let tr = &sim.trace;
+    let marker = sim
+        .summary
+        .bha_breakaway_time_s
+        .map(|t| (t, "BHA breakaway"));
+    let figures = [
+        Figure {
+            file_stem: "displacement",
+            title: "Displacement from the static state: topdrive x(t) and BHA y(t)",
+            y_label: "displacement [m]",
+            time_s: &tr.t_s,
+            top: &tr.x_m,
+            bottom: &tr.y_m,
+            top_label: "top: topdrive x",
+            bottom_label: "bottom: BHA y",
+            marker,
+        },
+        Figure {
+            file_stem: "velocity",
+            title: "Velocity: topdrive and BHA",
+            y_label: "velocity [m/s]",
+            time_s: &tr.t_s,
+            top: &tr.vx_m_s,
+            bottom: &tr.vy_m_s,
+            top_label: "top: topdrive x'",
+            bottom_label: "bottom: BHA y'",
+            marker,
+        },
+        Figure {
+            file_stem: "acceleration",
+            title: "Acceleration: topdrive and BHA",
+            y_label: "acceleration [m/s²]",
+            time_s: &tr.t_s,
+            top: &tr.ax_m_s2,
+            bottom: &tr.ay_m_s2,
+            top_label: "top: topdrive x''",
+            bottom_label: "bottom: BHA y''",
+            marker,
+        },
+        Figure {
+            file_stem: "tension",
+            title: "Effective tension of the drill pipe at top and bottom",
+            y_label: "tension [N]",
+            time_s: &tr.t_s,
+            top: &tr.tension_top_n,
+            bottom: &tr.tension_bottom_n,
+            top_label: "top of the pipe (below the topdrive)",
+            bottom_label: "bottom of the pipe (on the BHA)",
+            marker,
+        },
+    ];
+    for f in &figures {
+        write_figure(dir, f).with_context(|| format!("cannot draw {}", f.file_stem))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unit_suffixes() {
+        assert_eq!(unit_case("peak_hook_load_n"), "peak_hook_load_N");
+        assert_eq!(unit_case("max_swab_pressure_pa"), "max_swab_pressure_Pa");
+        assert_eq!(unit_case("damping_n_s_m"), "damping_N_s_m");
+        assert_eq!(unit_case("stiffness_n_m"), "stiffness_N_m");
+        assert_eq!(
+            unit_case("plastic_viscosity_pa_s"),
+            "plastic_viscosity_Pa_s"
+        );
+        assert_eq!(unit_case("static_stretch_m"), "static_stretch_m");
+        assert_eq!(unit_case("lines_strung"), "lines_strung");
+    }
+}

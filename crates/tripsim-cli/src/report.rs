@@ -1,0 +1,299 @@
+//! Terminal output: the model table of `check`, the run summary, the progress bar.
+
+use indicatif::{ProgressBar, ProgressStyle};
+use std::cell::RefCell;
+use std::fmt::Write;
+use std::time::{Duration, Instant};
+use tripsim::scenario::Scenario;
+use tripsim::simulation::Summary;
+use tripsim::two_mass::ModelReport;
+
+fn row(s: &mut String, label: &str, value: String) {
+    let _ = writeln!(s, "  {label:<46} {value}");
+}
+
+/// The model a scenario becomes, in SI with derived quantities.
+pub fn model_table(sc: &Scenario, d: &ModelReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "well and string");
+    row(&mut s, "bit depth", format!("{:.3} m", sc.well.depth_m));
+    row(
+        &mut s,
+        "drill pipe length L",
+        format!("{:.3} m", d.pipe_length_m),
+    );
+    row(&mut s, "BHA length", format!("{:.3} m", d.bha_length_m));
+    row(
+        &mut s,
+        "pipe plain-body mass per length",
+        format!("{:.3} kg/m", d.pipe_plain_mass_per_length_kg_m),
+    );
+    row(
+        &mut s,
+        "pipe adjusted mass per length",
+        format!("{:.3} kg/m", d.pipe_mass_per_length_kg_m),
+    );
+    row(
+        &mut s,
+        "buoyancy factor 1 - rho_f/rho_s",
+        format!("{:.5}", d.buoyancy_factor),
+    );
+    row(
+        &mut s,
+        "string mass in air (pipe + BHA)",
+        format!("{:.1} kg", d.string_mass_in_air_kg),
+    );
+    row(
+        &mut s,
+        "string mass buoyed",
+        format!("{:.1} kg", d.string_mass_buoyed_kg),
+    );
+    row(
+        &mut s,
+        "BHA mass in air",
+        format!("{:.1} kg", d.bha_mass_in_air_kg),
+    );
+    row(
+        &mut s,
+        "travelling mass (topdrive + block + hook)",
+        format!("{:.1} kg", d.travelling_mass_kg),
+    );
+    row(&mut s, "EA", format!("{:.6e} N", d.ea_n));
+    row(&mut s, "k = EA/L", format!("{:.6e} N/m", d.stiffness_n_m));
+    row(
+        &mut s,
+        "static stretch f (eq. 9)",
+        format!("{:.4} m", d.static_stretch_m),
+    );
+    row(
+        &mut s,
+        "hook load at rest",
+        format!("{:.1} N", d.hook_load_at_rest_n),
+    );
+    row(
+        &mut s,
+        "axial wave speed",
+        format!("{:.1} m/s", d.wave_speed_m_s),
+    );
+    let _ = writeln!(s, "dynamics");
+    row(
+        &mut s,
+        "natural frequencies (two-mass, hoist holding)",
+        format!(
+            "{:.4} Hz, {:.4} Hz",
+            d.natural_frequencies_hz[0], d.natural_frequencies_hz[1]
+        ),
+    );
+    row(
+        &mut s,
+        "top fixed: two-mass / continuum",
+        format!(
+            "{:.4} Hz / {:.4} Hz",
+            d.fixed_top_two_mass_frequency_hz, d.fixed_top_continuum_frequency_hz
+        ),
+    );
+    row(
+        &mut s,
+        "string damping c (viscous + structural)",
+        format!("{:.2} N s/m", d.damping_n_s_m),
+    );
+    row(
+        &mut s,
+        "structural part (eta k / omega_ref)",
+        format!(
+            "{:.2} N s/m at {:.4} Hz",
+            d.structural_damping_n_s_m, d.structural_reference_hz
+        ),
+    );
+    let _ = writeln!(s, "hoisting");
+    match d.line_stiffness_n_m {
+        Some(k) => row(
+            &mut s,
+            "drilling line stiffness at the hook",
+            format!("{k:.4e} N/m"),
+        ),
+        None => row(&mut s, "hoist input", "prescribed hook force".into()),
+    }
+    row(
+        &mut s,
+        "block efficiency",
+        format!("{:.4}", d.block_efficiency),
+    );
+    row(
+        &mut s,
+        "fast-line tension hoisting the static load",
+        format!("{:.1} N", d.fast_line_tension_hoisting_n),
+    );
+    row(
+        &mut s,
+        "derrick load hoisting the static load",
+        format!("{:.1} N", d.derrick_load_hoisting_n),
+    );
+    let _ = writeln!(s, "friction and mud");
+    row(
+        &mut s,
+        "guide friction static / kinetic",
+        format!(
+            "{:.1} N / {:.1} N",
+            d.guide_friction.static_limit_n, d.guide_friction.kinetic_n
+        ),
+    );
+    row(
+        &mut s,
+        "wellbore friction static / kinetic",
+        format!(
+            "{:.1} N / {:.1} N",
+            d.wall_friction.static_limit_n, d.wall_friction.kinetic_n
+        ),
+    );
+    row(
+        &mut s,
+        "gel breaking force / pressure",
+        format!(
+            "{:.1} N / {:.1} Pa",
+            d.gel_breaking_force_n, d.gel_breaking_pressure_pa
+        ),
+    );
+    row(
+        &mut s,
+        "mud yield-stress force",
+        format!("{:.1} N", d.mud_yield_force_n),
+    );
+    row(
+        &mut s,
+        "static resistance at the BHA",
+        format!("{:.1} N", d.bha_static_resistance_n),
+    );
+    s
+}
+
+/// Headline results of a run.
+pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f64) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "tripsim run: {name}");
+    row(
+        &mut s,
+        "static stretch",
+        format!("{:.4} m", m.static_stretch_m),
+    );
+    row(
+        &mut s,
+        "hook load at rest",
+        format!("{:.1} kN", m.static_hook_load_n / 1e3),
+    );
+    row(
+        &mut s,
+        "peak hook load",
+        format!(
+            "{:.1} kN at {:.3} s",
+            m.peak_hook_load_n / 1e3,
+            m.peak_hook_load_time_s
+        ),
+    );
+    row(
+        &mut s,
+        "topdrive starts",
+        m.top_breakaway_time_s
+            .map_or("never".into(), |t| format!("{t:.4} s")),
+    );
+    row(
+        &mut s,
+        "BHA breakaway",
+        m.bha_breakaway_time_s
+            .map_or("never".into(), |t| format!("{t:.4} s")),
+    );
+    row(
+        &mut s,
+        "max swab pressure",
+        format!("{:.1} kPa", m.max_swab_pressure_pa / 1e3),
+    );
+    row(
+        &mut s,
+        "max surge pressure",
+        format!("{:.1} kPa", m.max_surge_pressure_pa / 1e3),
+    );
+    row(
+        &mut s,
+        "peak acceleration top / BHA",
+        format!(
+            "{:.4} / {:.4} m/s2",
+            m.peak_top_acceleration_m_s2, m.peak_bha_acceleration_m_s2
+        ),
+    );
+    row(
+        &mut s,
+        "peak tension top / bottom of pipe",
+        format!(
+            "{:.1} / {:.1} kN",
+            m.peak_tension_top_n / 1e3,
+            m.peak_tension_bottom_n / 1e3
+        ),
+    );
+    row(
+        &mut s,
+        "final position top / BHA",
+        format!("{:.4} / {:.4} m", m.final_x_m, m.final_y_m),
+    );
+    row(
+        &mut s,
+        "energy in / dissipated / balance error",
+        format!(
+            "{:.4e} / {:.4e} / {:.2e} J",
+            m.energy_input_j, m.energy_dissipated_j, m.energy_balance_error_j
+        ),
+    );
+    row(
+        &mut s,
+        "steps accepted / rejected, switching events",
+        format!(
+            "{} / {}, {}",
+            m.steps_accepted, m.steps_rejected, m.switching_events
+        ),
+    );
+    row(
+        &mut s,
+        "wall time",
+        format!(
+            "{:.3} ms for {simulated_s} s simulated",
+            elapsed.as_secs_f64() * 1e3
+        ),
+    );
+    s
+}
+
+/// A progress bar that appears only once a run has taken longer than a second.
+pub struct Progress {
+    started: Instant,
+    bar: RefCell<Option<ProgressBar>>,
+}
+
+impl Progress {
+    pub fn new(started: Instant) -> Self {
+        Self {
+            started,
+            bar: RefCell::new(None),
+        }
+    }
+
+    pub fn update(&self, fraction: f64) {
+        let mut bar = self.bar.borrow_mut();
+        if bar.is_none() && self.started.elapsed() > Duration::from_secs(1) {
+            let b = ProgressBar::new(1000);
+            b.set_style(
+                ProgressStyle::with_template("simulating [{bar:40}] {percent}% ({elapsed})")
+                    .expect("static template")
+                    .progress_chars("=> "),
+            );
+            *bar = Some(b);
+        }
+        if let Some(b) = bar.as_ref() {
+            b.set_position((fraction * 1000.0) as u64);
+        }
+    }
+
+    pub fn finish(&self) {
+        if let Some(b) = self.bar.borrow_mut().take() {
+            b.finish_and_clear();
+        }
+    }
+}

@@ -1,0 +1,143 @@
+//! String and annulus geometry: areas, masses per length, buoyancy, annular sections.
+
+use crate::scenario::Scenario;
+use std::f64::consts::PI;
+
+/// Area of a circle of diameter `d`.
+pub fn circle_area(d: f64) -> f64 {
+    PI / 4.0 * d * d
+}
+
+/// Steel (ring) area of a tube of outer diameter `od` and inner diameter `id`.
+pub fn ring_area(od: f64, id: f64) -> f64 {
+    PI / 4.0 * (od * od - id * id)
+}
+
+/// Plain-body mass per length of a tube: steel density times ring area.
+pub fn plain_mass_per_length(od: f64, id: f64, steel_density: f64) -> f64 {
+    steel_density * ring_area(od, id)
+}
+
+/// Buoyancy factor of steel in mud, the paper's eq. 1: m = m' (1 - rho_f / rho_o).
+///
+/// It holds for an open or closed string pulled full of mud: the mud inside weighs what the
+/// mud displaced by the bore would, so only the steel volume is buoyed.
+pub fn buoyancy_factor(mud_density: f64, steel_density: f64) -> f64 {
+    1.0 - mud_density / steel_density
+}
+
+/// One annular section: a stretch of constant string OD in a stretch of constant hole or
+/// casing diameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AnnularSection {
+    /// Depth of the top of the section.
+    pub top_m: f64,
+    pub length_m: f64,
+    /// String outer diameter D_p in the section.
+    pub pipe_od_m: f64,
+    /// Hole or casing inner diameter D_h around it.
+    pub hole_diameter_m: f64,
+}
+
+impl AnnularSection {
+    /// Annular gap D_h - D_p (the slot's dD).
+    pub fn gap_m(&self) -> f64 {
+        self.hole_diameter_m - self.pipe_od_m
+    }
+}
+
+/// The annulus from surface to bit, split wherever the string OD or the hole diameter
+/// changes (drill pipe / BHA sections crossed with casing / open hole).
+pub fn annular_sections(s: &Scenario) -> Vec<AnnularSection> {
+    // String OD intervals, top to bottom.
+    let mut string_parts: Vec<(f64, f64, f64)> = Vec::new(); // (top, bottom, od)
+    let mut top = 0.0;
+    let pipe_len = s.pipe_length_m();
+    string_parts.push((0.0, pipe_len, s.string.pipe_outer_diameter_m));
+    top += pipe_len;
+    for b in &s.string.bha {
+        if b.length_m > 0.0 {
+            string_parts.push((top, top + b.length_m, b.outer_diameter_m));
+            top += b.length_m;
+        }
+    }
+    // Hole intervals.
+    let shoe = s.well.casing_shoe_depth_m;
+    let mut hole_parts: Vec<(f64, f64, f64)> = Vec::new();
+    if shoe > 0.0 {
+        hole_parts.push((0.0, shoe, s.well.casing_inner_diameter_m));
+    }
+    if shoe < s.well.depth_m {
+        hole_parts.push((shoe, s.well.depth_m, s.well.hole_diameter_m));
+    }
+    let mut out = Vec::new();
+    for &(st, sb, od) in &string_parts {
+        for &(ht, hb, dh) in &hole_parts {
+            let t = st.max(ht);
+            let b = sb.min(hb);
+            if b > t {
+                out.push(AnnularSection {
+                    top_m: t,
+                    length_m: b - t,
+                    pipe_od_m: od,
+                    hole_diameter_m: dh,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Masses and weights of the string that the models need.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct StringMasses {
+    /// Drill pipe length L (the elastic part).
+    pub pipe_length_m: f64,
+    /// Drill-pipe steel mass in air (tool joints included).
+    pub pipe_steel_mass_kg: f64,
+    /// BHA steel mass in air.
+    pub bha_steel_mass_kg: f64,
+    /// Buoyed weights (eq. 1).
+    pub pipe_buoyed_weight_n: f64,
+    pub bha_buoyed_weight_n: f64,
+    pub buoyancy_factor: f64,
+}
+
+impl StringMasses {
+    pub fn new(s: &Scenario) -> Self {
+        let g = crate::GRAVITY_M_S2;
+        let rho_f = s.mud.density_kg_m3;
+        let bf = buoyancy_factor(rho_f, s.string.steel_density_kg_m3);
+        let pipe_length_m = s.pipe_length_m();
+        let pipe_steel_mass_kg = s.string.pipe_mass_per_length_kg_m * pipe_length_m;
+        let bha_steel_mass_kg: f64 = s.string.bha.iter().map(|b| b.mass_kg).sum();
+        Self {
+            pipe_length_m,
+            pipe_steel_mass_kg,
+            bha_steel_mass_kg,
+            pipe_buoyed_weight_n: pipe_steel_mass_kg * g * bf,
+            bha_buoyed_weight_n: bha_steel_mass_kg * g * bf,
+            buoyancy_factor: bf,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_pipe_is_20_lb_per_ft() {
+        // physics.md section 1: 4 1/2 in x 0.0925 m pipe: steel area 3.541e-3 m2, 27.8 kg/m.
+        let a = ring_area(0.1143, 0.0925);
+        assert!((a - 3.541e-3).abs() < 0.001e-3, "{a}");
+        let m = plain_mass_per_length(0.1143, 0.0925, 7850.0);
+        assert!((m - 27.8).abs() < 0.05, "{m}");
+    }
+
+    #[test]
+    fn buoyancy_of_steel_in_10_5_ppg_mud() {
+        // 1 - 1260/7850 = 0.83949
+        assert!((buoyancy_factor(1260.0, 7850.0) - 0.839490).abs() < 1e-6);
+    }
+}

@@ -1,0 +1,36 @@
+//! # tripsim
+//!
+//! Axial dynamics of a drilling rig's topdrive and drill string while the string is tripped
+//! out of or into a well.
+//!
+//! The library holds the physics and does no file or terminal I/O. A scenario is read in two
+//! stages: [`scenario::raw`] is the file as written (units as the engineer typed them);
+//! [`scenario::Scenario`] is the validated model in SI units. [`simulation::simulate`] turns
+//! a scenario into a [`simulation::Trace`] and a [`simulation::Summary`].
+//!
+//! Modules are named after the physics:
+//! - [`geometry`]: pipe and annulus geometry, masses, buoyancy;
+//! - [`rheology`]: drilling-mud flow laws behind one interface;
+//! - [`swab`]: gel breaking and swab/surge pressure of the moving string;
+//! - [`friction`]: Coulomb contacts with static and kinetic limits;
+//! - [`damping`]: viscous and structural (hysteretic) damping;
+//! - [`hoisting`]: drilling line, block-speed command, prescribed hook force;
+//! - [`two_mass`]: the paper's two-mass model of platform, string and BHA;
+//! - [`modes`]: natural frequencies of the linearised model;
+//! - [`integration`]: the Dormand-Prince integrator with event location.
+
+pub mod damping;
+pub mod friction;
+pub mod geometry;
+pub mod hoisting;
+pub mod integration;
+pub mod modes;
+pub mod rheology;
+pub mod scenario;
+pub mod simulation;
+pub mod swab;
+pub mod two_mass;
+pub mod units;
+
+/// Standard acceleration of gravity, m/s2 (CGPM 1901, exact).
+pub const GRAVITY_M_S2: f64 = 9.80665;

@@ -1,0 +1,225 @@
+//! Scenarios: the raw file as written ([`raw`]) and the validated SI model ([`Scenario`]).
+//!
+//! Everything downstream of [`Scenario::from_toml_str`] sees SI values that have already
+//! been checked; nothing re-validates them.
+
+pub mod raw;
+mod validate;
+
+use serde::Serialize;
+use std::fmt;
+
+pub use validate::apply_override;
+
+/// A scenario value that is wrong, with the dotted key path that names it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenarioError {
+    /// Dotted key path, e.g. `mud.density` or `string.bha[1].od`.
+    pub key: String,
+    /// Why the value is rejected, one sentence.
+    pub reason: String,
+}
+
+impl ScenarioError {
+    pub fn new(key: impl Into<String>, reason: impl Into<String>) -> Self {
+        Self {
+            key: key.into(),
+            reason: reason.into(),
+        }
+    }
+}
+
+impl fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.key.is_empty() {
+            write!(f, "{}", self.reason)
+        } else {
+            write!(f, "{}: {}", self.key, self.reason)
+        }
+    }
+}
+
+impl std::error::Error for ScenarioError {}
+
+/// The validated scenario, SI units throughout.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Scenario {
+    pub well: Well,
+    pub string: DrillString,
+    pub mud: Mud,
+    pub rig: Rig,
+    pub friction: WellboreFriction,
+    pub damping: Damping,
+    pub hoist: HoistInput,
+    pub solver: SolverSettings,
+}
+
+/// The well: measured depth of the bit, open hole, casing above the shoe, inclination.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Well {
+    /// Bit depth at the start of the run; the string is this long.
+    pub depth_m: f64,
+    /// Open-hole (bit) diameter below the casing shoe.
+    pub hole_diameter_m: f64,
+    /// Inside diameter of the last casing.
+    pub casing_inner_diameter_m: f64,
+    /// Depth of the casing shoe (0: no casing).
+    pub casing_shoe_depth_m: f64,
+    /// Hole inclination from vertical (straight hole).
+    pub inclination_rad: f64,
+}
+
+/// The drill string: drill pipe from the surface down to the BHA, then BHA sections.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DrillString {
+    pub pipe_outer_diameter_m: f64,
+    pub pipe_inner_diameter_m: f64,
+    pub steel_density_kg_m3: f64,
+    pub youngs_modulus_pa: f64,
+    /// Drill-pipe mass per length in air including tool joints ("adjusted weight").
+    pub pipe_mass_per_length_kg_m: f64,
+    /// BHA sections from the top of the BHA down to the bit.
+    pub bha: Vec<BhaSection>,
+}
+
+/// One BHA section (collars, heavyweight pipe, bit sub...).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BhaSection {
+    pub name: String,
+    pub outer_diameter_m: f64,
+    pub inner_diameter_m: f64,
+    pub length_m: f64,
+    /// Mass in air (given, or steel density times steel volume).
+    pub mass_kg: f64,
+}
+
+/// Drilling mud: density and Bingham-plastic rheology, gel strength, clinging constant.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Mud {
+    pub density_kg_m3: f64,
+    pub plastic_viscosity_pa_s: f64,
+    pub yield_point_pa: f64,
+    /// Gel strength the mud has built while the string was at rest.
+    pub gel_strength_pa: f64,
+    /// Mud clinging constant K_c of the swab/surge velocity (Burkhardt 1961).
+    pub clinging_constant: f64,
+}
+
+/// Rig: masses on the mobile platform, guide rails and drilling line.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Rig {
+    pub topdrive_mass_kg: f64,
+    pub block_mass_kg: f64,
+    pub hook_mass_kg: f64,
+    /// Normal force N on the guide rails (the paper's N in f N sgn(v)).
+    pub guide_normal_force_n: f64,
+    pub guide_static_coefficient: f64,
+    pub guide_kinetic_coefficient: f64,
+    pub line: DrillingLine,
+}
+
+/// The drilling line strung between crown block and travelling block.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DrillingLine {
+    pub lines_strung: u32,
+    pub rope_diameter_m: f64,
+    pub rope_modulus_pa: f64,
+    /// Metallic area as a fraction of d^2 (about 0.40 for 6x19 IWRC).
+    pub metallic_area_factor: f64,
+    /// Distance from crown block to travelling block at the start.
+    pub crown_to_block_m: f64,
+    /// Length of fast line plus dead line outside the reeved part.
+    pub dead_and_fast_line_m: f64,
+    /// Damping ratio of the topdrive bouncing on the line.
+    pub damping_ratio: f64,
+    /// Efficiency of one sheave (about 0.98 for roller bearings).
+    pub sheave_efficiency: f64,
+}
+
+/// How the normal force behind wellbore (BHA) friction is found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NormalForceModel {
+    /// Straight inclined hole, soft string: N = buoyed string weight times sin(inclination).
+    Inclination,
+    /// The paper's eq. 25b: the coefficient multiplies the buoyed weight of string and BHA,
+    /// i.e. the coefficient is a drag factor.
+    DragFactor,
+}
+
+/// Wellbore friction, lumped at the BHA as in the paper.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WellboreFriction {
+    pub static_coefficient: f64,
+    pub kinetic_coefficient: f64,
+    pub normal_force: NormalForceModel,
+}
+
+/// Damping of the string.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Damping {
+    /// Viscous coefficient c of the paper's eq. 12.
+    pub viscous_coefficient_n_s_m: f64,
+    /// Structural loss factor eta.
+    pub loss_factor: f64,
+    /// Where eta came from: a material of the paper's Table 1 or "given".
+    pub loss_factor_source: String,
+}
+
+/// What drives the platform.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "mode", rename_all = "snake_case")]
+pub enum HoistInput {
+    /// The driller's block-speed command (ramp up, cruise, ramp down) through the elastic
+    /// drilling line. Positive speed pulls out of the hole, negative runs in.
+    BlockSpeed {
+        start_s: f64,
+        speed_m_s: f64,
+        ramp_up_s: f64,
+        ramp_down_s: f64,
+        travel_m: f64,
+    },
+    /// A prescribed hook force F(t), linearly interpolated, held after the last point.
+    Force { table: Vec<(f64, f64)> },
+}
+
+/// Integration and output settings.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SolverSettings {
+    pub duration_s: f64,
+    pub output_interval_s: f64,
+    /// Relative tolerance of the adaptive integrator.
+    pub tolerance: f64,
+}
+
+impl Scenario {
+    /// Parse and validate a scenario file's text.
+    pub fn from_toml_str(text: &str) -> Result<Self, ScenarioError> {
+        Self::from_toml_str_with_overrides(text, &[])
+    }
+
+    /// Parse a scenario's text, apply `key.path=value` overrides, then validate.
+    pub fn from_toml_str_with_overrides(
+        text: &str,
+        overrides: &[String],
+    ) -> Result<Self, ScenarioError> {
+        let mut table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| ScenarioError::new("", format!("not valid TOML: {e}")))?;
+        for o in overrides {
+            apply_override(&mut table, o)?;
+        }
+        let raw = raw::RawScenario::from_table(table)?;
+        validate::validate(&raw)
+    }
+
+    /// Total length of the BHA.
+    pub fn bha_length_m(&self) -> f64 {
+        self.string.bha.iter().map(|s| s.length_m).sum()
+    }
+
+    /// Length of drill pipe: from the surface down to the top of the BHA.
+    pub fn pipe_length_m(&self) -> f64 {
+        self.well.depth_m - self.bha_length_m()
+    }
+}

@@ -1,0 +1,821 @@
+//! From the raw scenario to the validated SI model; `--set` overrides.
+//!
+//! Every check names the key path and says what is wrong, before any simulation runs.
+
+use super::raw::{LossFactor, Quantity, RawScenario};
+use super::*;
+use crate::damping::LossFactorMaterial;
+use crate::units::{parse_quantity, Dimension};
+
+/// Convert a raw value to SI, naming the key on failure.
+fn si(key: &str, q: &Quantity, dim: Dimension) -> Result<f64, ScenarioError> {
+    let v = match q {
+        Quantity::Number(v) => *v,
+        Quantity::Text(t) => {
+            parse_quantity(t, dim).map_err(|e| ScenarioError::new(key, e.to_string()))?
+        }
+    };
+    if !v.is_finite() {
+        return Err(ScenarioError::new(
+            key,
+            "value is not finite (NaN or infinity)",
+        ));
+    }
+    Ok(v)
+}
+
+fn finite(key: &str, v: f64) -> Result<f64, ScenarioError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ScenarioError::new(
+            key,
+            "value is not finite (NaN or infinity)",
+        ))
+    }
+}
+
+fn positive(key: &str, v: f64, what: &str) -> Result<f64, ScenarioError> {
+    let v = finite(key, v)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(ScenarioError::new(
+            key,
+            format!("{what} must be positive, got {v}"),
+        ))
+    }
+}
+
+fn non_negative(key: &str, v: f64, what: &str) -> Result<f64, ScenarioError> {
+    let v = finite(key, v)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(ScenarioError::new(
+            key,
+            format!("{what} must not be negative, got {v}"),
+        ))
+    }
+}
+
+fn coefficient(key: &str, v: f64) -> Result<f64, ScenarioError> {
+    let v = finite(key, v)?;
+    if (0.0..=1.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(ScenarioError::new(
+            key,
+            format!("a friction coefficient must lie in [0, 1], got {v}"),
+        ))
+    }
+}
+
+fn opt_si(
+    key: &str,
+    q: &Option<Quantity>,
+    dim: Dimension,
+    default: f64,
+) -> Result<f64, ScenarioError> {
+    match q {
+        Some(q) => si(key, q, dim),
+        None => Ok(default),
+    }
+}
+
+fn required<'a>(
+    key: &str,
+    q: &'a Option<Quantity>,
+    why: &str,
+) -> Result<&'a Quantity, ScenarioError> {
+    q.as_ref()
+        .ok_or_else(|| ScenarioError::new(key, format!("missing: {why}")))
+}
+
+/// Validate the raw scenario into the SI model.
+pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
+    // Well.
+    let w = &raw.well;
+    let depth_m = positive(
+        "well.depth",
+        si("well.depth", &w.depth, Dimension::Length)?,
+        "depth",
+    )?;
+    let hole_diameter_m = positive(
+        "well.hole_diameter",
+        si("well.hole_diameter", &w.hole_diameter, Dimension::Length)?,
+        "hole diameter",
+    )?;
+    let casing_shoe_depth_m = non_negative(
+        "well.casing_shoe_depth",
+        opt_si(
+            "well.casing_shoe_depth",
+            &w.casing_shoe_depth,
+            Dimension::Length,
+            0.0,
+        )?,
+        "casing shoe depth",
+    )?;
+    let casing_inner_diameter_m = match &w.casing_inner_diameter {
+        Some(q) => positive(
+            "well.casing_inner_diameter",
+            si("well.casing_inner_diameter", q, Dimension::Length)?,
+            "casing inner diameter",
+        )?,
+        None if casing_shoe_depth_m > 0.0 => {
+            return Err(ScenarioError::new(
+                "well.casing_inner_diameter",
+                "missing: a casing shoe depth is given, so the casing inner diameter is needed",
+            ))
+        }
+        None => hole_diameter_m,
+    };
+    if casing_shoe_depth_m > depth_m {
+        return Err(ScenarioError::new(
+            "well.casing_shoe_depth",
+            format!("casing shoe at {casing_shoe_depth_m} m is below the bit depth {depth_m} m"),
+        ));
+    }
+    let inclination_rad = finite(
+        "well.inclination",
+        opt_si("well.inclination", &w.inclination, Dimension::Angle, 0.0)?,
+    )?;
+    if !(0.0..=std::f64::consts::FRAC_PI_2).contains(&inclination_rad) {
+        return Err(ScenarioError::new(
+            "well.inclination",
+            "inclination must lie between 0 and 90 deg",
+        ));
+    }
+    let well = Well {
+        depth_m,
+        hole_diameter_m,
+        casing_inner_diameter_m,
+        casing_shoe_depth_m,
+        inclination_rad,
+    };
+
+    // String.
+    let s = &raw.string;
+    let od = positive(
+        "string.pipe_od",
+        si("string.pipe_od", &s.pipe_od, Dimension::Length)?,
+        "pipe OD",
+    )?;
+    let id = non_negative(
+        "string.pipe_id",
+        si("string.pipe_id", &s.pipe_id, Dimension::Length)?,
+        "pipe ID",
+    )?;
+    if id >= od {
+        return Err(ScenarioError::new(
+            "string.pipe_id",
+            format!("pipe ID {id} m must be smaller than pipe OD {od} m"),
+        ));
+    }
+    let steel_density = positive(
+        "string.steel_density",
+        si("string.steel_density", &s.steel_density, Dimension::Density)?,
+        "steel density",
+    )?;
+    let modulus = positive(
+        "string.youngs_modulus",
+        si(
+            "string.youngs_modulus",
+            &s.youngs_modulus,
+            Dimension::Pressure,
+        )?,
+        "Young's modulus",
+    )?;
+    let plain = crate::geometry::plain_mass_per_length(od, id, steel_density);
+    let pipe_mass_per_length_kg_m = match (&s.adjusted_weight, s.tool_joint_factor) {
+        (Some(_), Some(_)) => {
+            return Err(ScenarioError::new(
+                "string.tool_joint_factor",
+                "give either string.adjusted_weight or string.tool_joint_factor, not both",
+            ))
+        }
+        (Some(q), None) => {
+            let m = positive(
+                "string.adjusted_weight",
+                si("string.adjusted_weight", q, Dimension::MassPerLength)?,
+                "adjusted weight",
+            )?;
+            if m < plain {
+                return Err(ScenarioError::new(
+                    "string.adjusted_weight",
+                    format!("adjusted weight {m:.3} kg/m is below the plain-body weight {plain:.3} kg/m of the given OD, ID and steel density"),
+                ));
+            }
+            m
+        }
+        (None, Some(f)) => {
+            let f = positive("string.tool_joint_factor", f, "tool-joint factor")?;
+            if f < 1.0 {
+                return Err(ScenarioError::new(
+                    "string.tool_joint_factor",
+                    format!("tool-joint factor (adjusted / plain-body mass) must be at least 1, got {f}"),
+                ));
+            }
+            plain * f
+        }
+        (None, None) => plain,
+    };
+    let mut bha = Vec::with_capacity(s.bha.len());
+    for (i, b) in s.bha.iter().enumerate() {
+        let key = |k: &str| format!("string.bha[{i}].{k}");
+        let bod = positive(
+            &key("od"),
+            si(&key("od"), &b.od, Dimension::Length)?,
+            "BHA OD",
+        )?;
+        let bid = non_negative(
+            &key("id"),
+            si(&key("id"), &b.id, Dimension::Length)?,
+            "BHA ID",
+        )?;
+        if bid >= bod {
+            return Err(ScenarioError::new(
+                key("id"),
+                format!("ID {bid} m must be smaller than OD {bod} m"),
+            ));
+        }
+        let length = non_negative(
+            &key("length"),
+            si(&key("length"), &b.length, Dimension::Length)?,
+            "BHA section length",
+        )?;
+        let mass_kg = match &b.mass {
+            Some(q) => positive(
+                &key("mass"),
+                si(&key("mass"), q, Dimension::Mass)?,
+                "BHA section mass",
+            )?,
+            None => {
+                if length <= 0.0 {
+                    return Err(ScenarioError::new(
+                        key("length"),
+                        "a BHA section without a mass needs a positive length",
+                    ));
+                }
+                crate::geometry::plain_mass_per_length(bod, bid, steel_density) * length
+            }
+        };
+        bha.push(BhaSection {
+            name: b
+                .name
+                .clone()
+                .unwrap_or_else(|| format!("section {}", i + 1)),
+            outer_diameter_m: bod,
+            inner_diameter_m: bid,
+            length_m: length,
+            mass_kg,
+        });
+    }
+    if bha.is_empty() {
+        return Err(ScenarioError::new(
+            "string.bha",
+            "the string needs at least one BHA section (the paper's concentrated mass M_AA)",
+        ));
+    }
+    let bha_length: f64 = bha.iter().map(|b| b.length_m).sum();
+    if bha_length >= depth_m {
+        return Err(ScenarioError::new(
+            "string.bha",
+            format!("BHA length {bha_length} m leaves no drill pipe in a {depth_m} m well"),
+        ));
+    }
+    // Every tubular must fit the hole it is in.
+    let max_od = bha.iter().map(|b| b.outer_diameter_m).fold(od, f64::max);
+    if hole_diameter_m <= max_od {
+        return Err(ScenarioError::new(
+            "well.hole_diameter",
+            format!(
+                "hole diameter {hole_diameter_m} m must exceed the largest string OD {max_od} m"
+            ),
+        ));
+    }
+    if casing_shoe_depth_m > 0.0 {
+        let pipe_bottom = depth_m - bha_length;
+        let mut od_in_casing = od;
+        if casing_shoe_depth_m > pipe_bottom {
+            od_in_casing = max_od;
+        }
+        if casing_inner_diameter_m <= od_in_casing {
+            return Err(ScenarioError::new(
+                "well.casing_inner_diameter",
+                format!("casing ID {casing_inner_diameter_m} m must exceed the string OD {od_in_casing} m inside it"),
+            ));
+        }
+    }
+    let string = DrillString {
+        pipe_outer_diameter_m: od,
+        pipe_inner_diameter_m: id,
+        steel_density_kg_m3: steel_density,
+        youngs_modulus_pa: modulus,
+        pipe_mass_per_length_kg_m,
+        bha,
+    };
+
+    // Mud.
+    let m = &raw.mud;
+    let density = positive(
+        "mud.density",
+        si("mud.density", &m.density, Dimension::Density)?,
+        "mud density",
+    )?;
+    if density >= steel_density {
+        return Err(ScenarioError::new(
+            "mud.density",
+            format!("mud density {density} kg/m3 must be below the steel density {steel_density} kg/m3 (the string would float)"),
+        ));
+    }
+    let mud = Mud {
+        density_kg_m3: density,
+        plastic_viscosity_pa_s: non_negative(
+            "mud.plastic_viscosity",
+            si(
+                "mud.plastic_viscosity",
+                &m.plastic_viscosity,
+                Dimension::Viscosity,
+            )?,
+            "plastic viscosity",
+        )?,
+        yield_point_pa: non_negative(
+            "mud.yield_point",
+            si("mud.yield_point", &m.yield_point, Dimension::Pressure)?,
+            "yield point",
+        )?,
+        gel_strength_pa: non_negative(
+            "mud.gel_strength",
+            si("mud.gel_strength", &m.gel_strength, Dimension::Pressure)?,
+            "gel strength",
+        )?,
+        clinging_constant: {
+            let k = finite("mud.clinging_constant", m.clinging_constant)?;
+            if !(0.0..=1.0).contains(&k) {
+                return Err(ScenarioError::new(
+                    "mud.clinging_constant",
+                    format!("the clinging constant must lie in [0, 1], got {k}"),
+                ));
+            }
+            k
+        },
+    };
+
+    // Rig.
+    let r = &raw.rig;
+    let mass = |k: &str, q: &Quantity| -> Result<f64, ScenarioError> {
+        let key = format!("rig.{k}");
+        non_negative(&key, si(&key, q, Dimension::Mass)?, "mass")
+    };
+    let topdrive_mass_kg = mass("topdrive_mass", &r.topdrive_mass)?;
+    let block_mass_kg = mass("block_mass", &r.block_mass)?;
+    let hook_mass_kg = mass("hook_mass", &r.hook_mass)?;
+    if topdrive_mass_kg + block_mass_kg + hook_mass_kg <= 0.0 {
+        return Err(ScenarioError::new(
+            "rig.topdrive_mass",
+            "the travelling equipment (topdrive + block + hook) must have a positive mass",
+        ));
+    }
+    let guide_static = coefficient("rig.guide_static_friction", r.guide_static_friction)?;
+    let guide_kinetic = coefficient("rig.guide_kinetic_friction", r.guide_kinetic_friction)?;
+    if guide_static < guide_kinetic {
+        return Err(ScenarioError::new(
+            "rig.guide_static_friction",
+            format!("static coefficient {guide_static} is below the kinetic coefficient {guide_kinetic}"),
+        ));
+    }
+    if r.lines_strung < 2 || r.lines_strung > 24 {
+        return Err(ScenarioError::new(
+            "rig.lines_strung",
+            format!(
+                "lines strung must be between 2 and 24, got {}",
+                r.lines_strung
+            ),
+        ));
+    }
+    let unit_ratio = |k: &str, v: f64, lo_open: bool| -> Result<f64, ScenarioError> {
+        let key = format!("rig.{k}");
+        let v = finite(&key, v)?;
+        let ok = if lo_open {
+            v > 0.0 && v <= 1.0
+        } else {
+            (0.0..=1.0).contains(&v)
+        };
+        if ok {
+            Ok(v)
+        } else {
+            Err(ScenarioError::new(
+                key,
+                format!(
+                    "must lie in {}0, 1], got {v}",
+                    if lo_open { "(" } else { "[" }
+                ),
+            ))
+        }
+    };
+    let crown_to_block_m = positive(
+        "rig.crown_to_block",
+        si("rig.crown_to_block", &r.crown_to_block, Dimension::Length)?,
+        "crown-to-block distance",
+    )?;
+    let line = DrillingLine {
+        lines_strung: r.lines_strung as u32,
+        rope_diameter_m: positive(
+            "rig.line_diameter",
+            si("rig.line_diameter", &r.line_diameter, Dimension::Length)?,
+            "line diameter",
+        )?,
+        rope_modulus_pa: positive(
+            "rig.line_modulus",
+            si("rig.line_modulus", &r.line_modulus, Dimension::Pressure)?,
+            "line modulus",
+        )?,
+        metallic_area_factor: unit_ratio(
+            "line_metallic_area_factor",
+            r.line_metallic_area_factor,
+            true,
+        )?,
+        crown_to_block_m,
+        dead_and_fast_line_m: non_negative(
+            "rig.dead_and_fast_line",
+            si(
+                "rig.dead_and_fast_line",
+                &r.dead_and_fast_line,
+                Dimension::Length,
+            )?,
+            "dead and fast line length",
+        )?,
+        damping_ratio: unit_ratio("line_damping_ratio", r.line_damping_ratio, false)?,
+        sheave_efficiency: unit_ratio("sheave_efficiency", r.sheave_efficiency, true)?,
+    };
+    let rig = Rig {
+        topdrive_mass_kg,
+        block_mass_kg,
+        hook_mass_kg,
+        guide_normal_force_n: non_negative(
+            "rig.guide_normal_force",
+            si(
+                "rig.guide_normal_force",
+                &r.guide_normal_force,
+                Dimension::Force,
+            )?,
+            "guide normal force",
+        )?,
+        guide_static_coefficient: guide_static,
+        guide_kinetic_coefficient: guide_kinetic,
+        line,
+    };
+
+    // Wellbore friction.
+    let f = &raw.friction;
+    let fs = coefficient("friction.static", f.static_coefficient)?;
+    let fk = coefficient("friction.kinetic", f.kinetic_coefficient)?;
+    if fs < fk {
+        return Err(ScenarioError::new(
+            "friction.static",
+            format!("static coefficient {fs} is below the kinetic coefficient {fk}"),
+        ));
+    }
+    let normal_force = match f.normal_force.as_str() {
+        "inclination" => NormalForceModel::Inclination,
+        "drag_factor" => NormalForceModel::DragFactor,
+        other => {
+            return Err(ScenarioError::new(
+                "friction.normal_force",
+                format!("unknown normal-force model \"{other}\"; expected \"inclination\" or \"drag_factor\""),
+            ))
+        }
+    };
+    let friction = WellboreFriction {
+        static_coefficient: fs,
+        kinetic_coefficient: fk,
+        normal_force,
+    };
+
+    // Damping.
+    let d = &raw.damping;
+    let (loss_factor, loss_factor_source) = match &d.loss_factor {
+        LossFactor::Number(v) => {
+            let v = non_negative("damping.loss_factor", *v, "loss factor")?;
+            if v >= 1.0 {
+                return Err(ScenarioError::new(
+                    "damping.loss_factor",
+                    format!("a loss factor of {v} is not a structural loss factor (Table 1 values are below 0.05)"),
+                ));
+            }
+            (v, "given".to_string())
+        }
+        LossFactor::Material(name) => match LossFactorMaterial::from_name(name) {
+            Some(mat) => (mat.loss_factor(), mat.name().to_string()),
+            None => {
+                return Err(ScenarioError::new(
+                    "damping.loss_factor",
+                    format!(
+                        "unknown material \"{name}\"; expected a number or one of {}",
+                        LossFactorMaterial::ALL
+                            .iter()
+                            .map(|m| m.name())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                ))
+            }
+        },
+    };
+    let damping = Damping {
+        viscous_coefficient_n_s_m: non_negative(
+            "damping.viscous_coefficient",
+            si(
+                "damping.viscous_coefficient",
+                &d.viscous_coefficient,
+                Dimension::DampingCoefficient,
+            )?,
+            "viscous coefficient",
+        )?,
+        loss_factor,
+        loss_factor_source,
+    };
+
+    // Hoist.
+    let h = &raw.hoist;
+    let hoist = match h.mode.as_str() {
+        "block_speed" => {
+            if h.force_table.is_some() {
+                return Err(ScenarioError::new(
+                    "hoist.force_table",
+                    "a force table is used only with hoist.mode = \"force\"",
+                ));
+            }
+            let start_s = non_negative(
+                "hoist.start",
+                opt_si("hoist.start", &h.start, Dimension::Time, 0.0)?,
+                "start time",
+            )?;
+            let speed_m_s = finite(
+                "hoist.speed",
+                si(
+                    "hoist.speed",
+                    required(
+                        "hoist.speed",
+                        &h.speed,
+                        "block_speed mode needs the cruise block speed",
+                    )?,
+                    Dimension::Speed,
+                )?,
+            )?;
+            if speed_m_s == 0.0 {
+                return Err(ScenarioError::new(
+                    "hoist.speed",
+                    "block speed must not be zero (positive pulls out, negative runs in)",
+                ));
+            }
+            let ramp_up_s = non_negative(
+                "hoist.ramp_up",
+                si(
+                    "hoist.ramp_up",
+                    required(
+                        "hoist.ramp_up",
+                        &h.ramp_up,
+                        "block_speed mode needs the ramp-up time",
+                    )?,
+                    Dimension::Time,
+                )?,
+                "ramp-up time",
+            )?;
+            let ramp_down_s = non_negative(
+                "hoist.ramp_down",
+                si(
+                    "hoist.ramp_down",
+                    required(
+                        "hoist.ramp_down",
+                        &h.ramp_down,
+                        "block_speed mode needs the ramp-down time",
+                    )?,
+                    Dimension::Time,
+                )?,
+                "ramp-down time",
+            )?;
+            let travel_m = positive(
+                "hoist.travel",
+                si(
+                    "hoist.travel",
+                    required(
+                        "hoist.travel",
+                        &h.travel,
+                        "block_speed mode needs the block travel",
+                    )?,
+                    Dimension::Length,
+                )?,
+                "block travel",
+            )?;
+            let ramps = speed_m_s.abs() * 0.5 * (ramp_up_s + ramp_down_s);
+            if ramps > travel_m {
+                return Err(ScenarioError::new(
+                    "hoist.travel",
+                    format!("travel {travel_m} m is shorter than the {ramps:.3} m the ramps alone cover at {:.3} m/s", speed_m_s.abs()),
+                ));
+            }
+            if speed_m_s > 0.0 && travel_m >= crown_to_block_m {
+                return Err(ScenarioError::new(
+                    "hoist.travel",
+                    format!("pulling {travel_m} m would run the block into the crown ({crown_to_block_m} m above it)"),
+                ));
+            }
+            HoistInput::BlockSpeed {
+                start_s,
+                speed_m_s,
+                ramp_up_s,
+                ramp_down_s,
+                travel_m,
+            }
+        }
+        "force" => {
+            for (key, q) in [
+                ("hoist.speed", &h.speed),
+                ("hoist.ramp_up", &h.ramp_up),
+                ("hoist.ramp_down", &h.ramp_down),
+                ("hoist.travel", &h.travel),
+                ("hoist.start", &h.start),
+            ] {
+                if q.is_some() {
+                    return Err(ScenarioError::new(
+                        key,
+                        "used only with hoist.mode = \"block_speed\"",
+                    ));
+                }
+            }
+            let rows = h.force_table.as_ref().ok_or_else(|| {
+                ScenarioError::new(
+                    "hoist.force_table",
+                    "missing: force mode needs rows of [time, force]",
+                )
+            })?;
+            if rows.is_empty() {
+                return Err(ScenarioError::new(
+                    "hoist.force_table",
+                    "needs at least one row of [time, force]",
+                ));
+            }
+            let mut table = Vec::with_capacity(rows.len());
+            for (i, (tq, fq)) in rows.iter().enumerate() {
+                let t = non_negative(
+                    &format!("hoist.force_table[{i}][0]"),
+                    si(&format!("hoist.force_table[{i}][0]"), tq, Dimension::Time)?,
+                    "time",
+                )?;
+                let fv = si(&format!("hoist.force_table[{i}][1]"), fq, Dimension::Force)?;
+                if let Some(&(tp, _)) = table.last() {
+                    if t <= tp {
+                        return Err(ScenarioError::new(
+                            format!("hoist.force_table[{i}][0]"),
+                            format!("times must increase: {t} s follows {tp} s"),
+                        ));
+                    }
+                }
+                table.push((t, fv));
+            }
+            HoistInput::Force { table }
+        }
+        other => {
+            return Err(ScenarioError::new(
+                "hoist.mode",
+                format!("unknown hoist mode \"{other}\"; expected \"block_speed\" or \"force\""),
+            ))
+        }
+    };
+
+    // Solver.
+    let sv = &raw.solver;
+    let duration_s = positive(
+        "solver.duration",
+        si("solver.duration", &sv.duration, Dimension::Time)?,
+        "duration",
+    )?;
+    let output_interval_s = positive(
+        "solver.output_interval",
+        si(
+            "solver.output_interval",
+            &sv.output_interval,
+            Dimension::Time,
+        )?,
+        "output interval",
+    )?;
+    if duration_s / output_interval_s > 5.0e6 {
+        return Err(ScenarioError::new(
+            "solver.output_interval",
+            format!(
+                "{output_interval_s} s over {duration_s} s gives more than 5 million output rows"
+            ),
+        ));
+    }
+    let tolerance = finite("solver.tolerance", sv.tolerance)?;
+    if !(1e-13..=1e-2).contains(&tolerance) {
+        return Err(ScenarioError::new(
+            "solver.tolerance",
+            format!("relative tolerance must lie in [1e-13, 1e-2], got {tolerance}"),
+        ));
+    }
+    let solver = SolverSettings {
+        duration_s,
+        output_interval_s,
+        tolerance,
+    };
+
+    Ok(Scenario {
+        well,
+        string,
+        mud,
+        rig,
+        friction,
+        damping,
+        hoist,
+        solver,
+    })
+}
+
+/// Apply one `key.path=value` override to the parsed TOML table.
+///
+/// The value is read as a TOML value when it parses as one (`0.3`, `"11 ppg"`, `[1, 2]`),
+/// and as a plain string otherwise (`11 ppg`), so a unit string needs no shell quoting.
+/// Array elements are addressed as `string.bha[0].od`.
+pub fn apply_override(table: &mut toml::Table, spec: &str) -> Result<(), ScenarioError> {
+    let (path, value) = spec.split_once('=').ok_or_else(|| {
+        ScenarioError::new(
+            "--set",
+            format!("\"{spec}\" is not of the form key.path=value"),
+        )
+    })?;
+    let path = path.trim();
+    let value_text = value.trim();
+    if path.is_empty() {
+        return Err(ScenarioError::new(
+            "--set",
+            format!("\"{spec}\" has an empty key path"),
+        ));
+    }
+    let value: toml::Value = match format!("v = {value_text}").parse::<toml::Table>() {
+        Ok(mut t) => t.remove("v").expect("key v was just written"),
+        Err(_) => toml::Value::String(value_text.to_string()),
+    };
+    // Split "a.b[2].c" into segments.
+    let mut segments: Vec<(String, Option<usize>)> = Vec::new();
+    for part in path.split('.') {
+        let (name, index) = match part.split_once('[') {
+            Some((n, rest)) => {
+                let idx = rest
+                    .strip_suffix(']')
+                    .and_then(|s| s.parse::<usize>().ok())
+                    .ok_or_else(|| ScenarioError::new(path, "bad array index in key path"))?;
+                (n.to_string(), Some(idx))
+            }
+            None => (part.to_string(), None),
+        };
+        if name.is_empty() {
+            return Err(ScenarioError::new(path, "empty segment in key path"));
+        }
+        segments.push((name, index));
+    }
+    let mut current = table;
+    let last = segments.len() - 1;
+    for (i, (name, index)) in segments.iter().enumerate() {
+        let is_last = i == last;
+        match index {
+            None if is_last => {
+                current.insert(name.clone(), value);
+                return Ok(());
+            }
+            None => {
+                let entry = current
+                    .entry(name.clone())
+                    .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+                current = entry.as_table_mut().ok_or_else(|| {
+                    ScenarioError::new(path, format!("\"{name}\" is not a table"))
+                })?;
+            }
+            Some(idx) => {
+                let arr = current
+                    .get_mut(name)
+                    .and_then(|v| v.as_array_mut())
+                    .ok_or_else(|| {
+                        ScenarioError::new(path, format!("\"{name}\" is not an array"))
+                    })?;
+                let len = arr.len();
+                let elem = arr.get_mut(*idx).ok_or_else(|| {
+                    ScenarioError::new(
+                        path,
+                        format!("index {idx} is out of range ({name} has {len} entries)"),
+                    )
+                })?;
+                if is_last {
+                    *elem = value;
+                    return Ok(());
+                }
+                current = elem.as_table_mut().ok_or_else(|| {
+                    ScenarioError::new(path, format!("{name}[{idx}] is not a table"))
+                })?;
+            }
+        }
+    }
+    Ok(())
+}

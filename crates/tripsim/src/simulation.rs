@@ -1,0 +1,565 @@
+//! Running a scenario: the event-driven integration of the two-mass model with stick-slip
+//! switching, sampled onto the output times.
+
+use crate::integration::{attempt, initial_step, step_factor, Dense, Tolerance};
+use crate::scenario::{Scenario, SolverSettings};
+use crate::two_mass::{Contact, Instant, State, TwoMass};
+use serde::Serialize;
+use std::fmt;
+
+/// Numerical trouble during a run: never silent.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimulationError {
+    /// The step size fell below what double precision can resolve at this time.
+    StepFailed { t_s: f64, reason: String },
+    /// No combination of stick and slip satisfies the contact laws.
+    NoConsistentContact { t_s: f64 },
+    /// Switching events without end (chattering).
+    TooManyEvents { t_s: f64, events: usize },
+}
+
+impl fmt::Display for SimulationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::StepFailed { t_s, reason } => {
+                write!(f, "integration failed at t = {t_s:.6} s: {reason}")
+            }
+            Self::NoConsistentContact { t_s } => {
+                write!(f, "no consistent stick/slip state at t = {t_s:.6} s")
+            }
+            Self::TooManyEvents { t_s, events } => write!(
+                f,
+                "{events} stick/slip switching events by t = {t_s:.6} s: the contacts chatter"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for SimulationError {}
+
+/// Time series at the output times, one vector per column (SI units).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Trace {
+    pub t_s: Vec<f64>,
+    pub x_m: Vec<f64>,
+    pub y_m: Vec<f64>,
+    pub vx_m_s: Vec<f64>,
+    pub vy_m_s: Vec<f64>,
+    pub ax_m_s2: Vec<f64>,
+    pub ay_m_s2: Vec<f64>,
+    /// Force of the drilling line on the travelling equipment (what the weight indicator reads).
+    pub hook_load_n: Vec<f64>,
+    /// Effective tension at the top of the drill pipe (below the topdrive).
+    pub tension_top_n: Vec<f64>,
+    /// Effective tension at the bottom of the drill pipe (on top of the BHA).
+    pub tension_bottom_n: Vec<f64>,
+    /// Guide-rail friction on the platform, up positive.
+    pub guide_friction_n: Vec<f64>,
+    /// Wellbore (wall) friction on the BHA, up positive.
+    pub bha_friction_n: Vec<f64>,
+    /// Mud resistance on the string (gel or yield stress plus swab/surge drag), up positive.
+    pub mud_force_n: Vec<f64>,
+    /// Swab (negative) or surge (positive) pressure change at the bit.
+    pub swab_pressure_pa: Vec<f64>,
+    /// Commanded block travel (zero under a prescribed force).
+    pub block_command_m: Vec<f64>,
+    pub top_stuck: Vec<bool>,
+    pub bha_stuck: Vec<bool>,
+    pub gel_broken: Vec<bool>,
+}
+
+impl Trace {
+    pub fn len(&self) -> usize {
+        self.t_s.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.t_s.is_empty()
+    }
+}
+
+/// Headline numbers of a run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub static_stretch_m: f64,
+    pub static_hook_load_n: f64,
+    pub peak_hook_load_n: f64,
+    pub peak_hook_load_time_s: f64,
+    pub min_hook_load_n: f64,
+    /// First time the BHA moves (null if it never does).
+    pub bha_breakaway_time_s: Option<f64>,
+    /// First time the platform moves.
+    pub top_breakaway_time_s: Option<f64>,
+    /// Largest pressure reduction at the bit (positive number).
+    pub max_swab_pressure_pa: f64,
+    /// Largest pressure increase at the bit.
+    pub max_surge_pressure_pa: f64,
+    pub peak_top_acceleration_m_s2: f64,
+    pub peak_bha_acceleration_m_s2: f64,
+    pub peak_top_speed_m_s: f64,
+    pub peak_bha_speed_m_s: f64,
+    pub peak_tension_top_n: f64,
+    pub peak_tension_bottom_n: f64,
+    pub min_tension_bottom_n: f64,
+    pub final_x_m: f64,
+    pub final_y_m: f64,
+    /// Work done by the hook on the platform.
+    pub energy_input_j: f64,
+    /// Energy dissipated by damping, friction and the mud.
+    pub energy_dissipated_j: f64,
+    /// (kinetic + potential change) - (input - dissipated): zero up to integration error.
+    pub energy_balance_error_j: f64,
+    pub bha_stick_slip_transitions: usize,
+    pub switching_events: usize,
+    pub steps_accepted: usize,
+    pub steps_rejected: usize,
+}
+
+/// A run's result.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    pub trace: Trace,
+    pub summary: Summary,
+}
+
+/// Options of a run beyond the scenario (for studies and tests).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RunOptions {
+    /// Initial displacement and velocity from the static state (default: at rest).
+    pub initial: State,
+    /// Start with the gel already broken.
+    pub gel_broken: bool,
+}
+
+/// Run a validated scenario from rest. `progress` receives the simulated fraction (0..1).
+pub fn simulate(
+    scenario: &Scenario,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Simulation, SimulationError> {
+    let model = TwoMass::new(scenario);
+    simulate_model(&model, &scenario.solver, RunOptions::default(), progress)
+}
+
+const N: usize = 6;
+
+fn state_of(y: &[f64; N]) -> State {
+    State {
+        x: y[0],
+        y: y[1],
+        vx: y[2],
+        vy: y[3],
+    }
+}
+
+/// Event function of one body in its mode: positive while the mode holds.
+fn event_value(c: Contact, v: f64, r: f64, limit: f64) -> Option<f64> {
+    match c {
+        Contact::Sliding(d) => Some(v * d),
+        Contact::Stuck => Some(limit - r.abs()),
+        Contact::Free => None,
+    }
+}
+
+fn crossed(g0: f64, g1: f64) -> bool {
+    (g0 > 0.0 && g1 <= 0.0) || (g0 == 0.0 && g1 < 0.0)
+}
+
+struct Peaks {
+    s: Summary,
+}
+
+/// Run a model from the given options.
+pub fn simulate_model(
+    model: &TwoMass,
+    settings: &SolverSettings,
+    options: RunOptions,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Simulation, SimulationError> {
+    let t_end = settings.duration_s;
+    let dt_out = settings.output_interval_s;
+    let n_out = (t_end / dt_out * (1.0 + 1e-12)).floor() as usize;
+    let tol = Tolerance {
+        rtol: settings.tolerance,
+        atol: [
+            settings.tolerance,
+            settings.tolerance,
+            settings.tolerance,
+            settings.tolerance,
+            settings.tolerance * 1e9,
+            settings.tolerance * 1e9,
+        ],
+    };
+    // Largest step: a fraction of the fastest natural period, so that a switching function
+    // cannot cross and recross zero unseen within one step.
+    let w = model.natural_frequencies();
+    let h_max = if w[1] > 0.0 {
+        (0.25 * 2.0 * std::f64::consts::PI / w[1]).min(0.05)
+    } else {
+        0.05
+    };
+
+    let mut breakpoints: Vec<f64> = model
+        .hoist
+        .breakpoints()
+        .into_iter()
+        .filter(|&b| b > 0.0 && b < t_end)
+        .collect();
+    breakpoints.push(t_end);
+    breakpoints.sort_by(f64::total_cmp);
+    let mut next_bp = 0usize;
+
+    let mut gel_broken = options.gel_broken;
+    let mut bha = model.bha_contact(gel_broken);
+    let s0 = options.initial;
+    let (mut top, mut bot) = model
+        .consistent_modes(0.0, &s0, &bha)
+        .ok_or(SimulationError::NoConsistentContact { t_s: 0.0 })?;
+    let e0 = model.kinetic_energy(&s0) + model.potential_energy(&s0);
+
+    let mut trace = Trace::default();
+    let reserve = n_out + 1;
+    for v in [
+        &mut trace.t_s,
+        &mut trace.x_m,
+        &mut trace.y_m,
+        &mut trace.vx_m_s,
+        &mut trace.vy_m_s,
+        &mut trace.ax_m_s2,
+        &mut trace.ay_m_s2,
+        &mut trace.hook_load_n,
+        &mut trace.tension_top_n,
+        &mut trace.tension_bottom_n,
+        &mut trace.guide_friction_n,
+        &mut trace.bha_friction_n,
+        &mut trace.mud_force_n,
+        &mut trace.swab_pressure_pa,
+        &mut trace.block_command_m,
+    ] {
+        v.reserve(reserve);
+    }
+    let static_hook = model.static_hook_load_n();
+    let mut peaks = Peaks {
+        s: Summary {
+            static_stretch_m: model.static_stretch_m(),
+            static_hook_load_n: static_hook,
+            peak_hook_load_n: f64::NEG_INFINITY,
+            peak_hook_load_time_s: 0.0,
+            min_hook_load_n: f64::INFINITY,
+            bha_breakaway_time_s: None,
+            top_breakaway_time_s: None,
+            max_swab_pressure_pa: 0.0,
+            max_surge_pressure_pa: 0.0,
+            peak_top_acceleration_m_s2: 0.0,
+            peak_bha_acceleration_m_s2: 0.0,
+            peak_top_speed_m_s: 0.0,
+            peak_bha_speed_m_s: 0.0,
+            peak_tension_top_n: f64::NEG_INFINITY,
+            peak_tension_bottom_n: f64::NEG_INFINITY,
+            min_tension_bottom_n: f64::INFINITY,
+            final_x_m: 0.0,
+            final_y_m: 0.0,
+            energy_input_j: 0.0,
+            energy_dissipated_j: 0.0,
+            energy_balance_error_j: 0.0,
+            bha_stick_slip_transitions: 0,
+            switching_events: 0,
+            steps_accepted: 0,
+            steps_rejected: 0,
+        },
+    };
+
+    let mut t = 0.0;
+    let mut y: [f64; N] = [s0.x, s0.y, s0.vx, s0.vy, 0.0, 0.0];
+    let mut out_k = 0usize;
+    let mut last_progress = 0.0;
+
+    // Derived quantities of one instant in one mode, for output and peaks.
+    let record = |peaks: &mut Peaks,
+                  trace: Option<&mut Trace>,
+                  t: f64,
+                  y: &[f64; N],
+                  top: Contact,
+                  bot: Contact,
+                  bha: &crate::friction::CoulombContact,
+                  gel_broken: bool| {
+        let s = state_of(y);
+        let i: Instant = model.evaluate(t, &s, top, bot, bha);
+        let tension_top = i.hook_n - model.top_weight_n + i.rx - model.top_mass_kg * i.ax;
+        let tension_bottom = model.bha_mass_kg * i.ay + model.bha_weight_n - i.ry - i.mud_viscous_n;
+        // Split the BHA contact force into wall friction and mud resistance.
+        let (wall, mud) = match bot {
+            Contact::Sliding(d) => (
+                model.wall.sliding_force(d),
+                -model.swab.yield_force_n() * d + i.mud_viscous_n,
+            ),
+            _ => {
+                let share = if bha.static_limit_n > 0.0 {
+                    model.wall.static_limit_n / bha.static_limit_n
+                } else {
+                    0.0
+                };
+                (i.ry * share, i.ry * (1.0 - share) + i.mud_viscous_n)
+            }
+        };
+        let p = if bot.is_stuck() {
+            0.0
+        } else {
+            model.swab.pressure_pa(s.vy)
+        };
+        let ps = &mut peaks.s;
+        if i.hook_n > ps.peak_hook_load_n {
+            ps.peak_hook_load_n = i.hook_n;
+            ps.peak_hook_load_time_s = t;
+        }
+        ps.min_hook_load_n = ps.min_hook_load_n.min(i.hook_n);
+        ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-p);
+        ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p);
+        ps.peak_top_acceleration_m_s2 = ps.peak_top_acceleration_m_s2.max(i.ax.abs());
+        ps.peak_bha_acceleration_m_s2 = ps.peak_bha_acceleration_m_s2.max(i.ay.abs());
+        ps.peak_top_speed_m_s = ps.peak_top_speed_m_s.max(s.vx.abs());
+        ps.peak_bha_speed_m_s = ps.peak_bha_speed_m_s.max(s.vy.abs());
+        ps.peak_tension_top_n = ps.peak_tension_top_n.max(tension_top);
+        ps.peak_tension_bottom_n = ps.peak_tension_bottom_n.max(tension_bottom);
+        ps.min_tension_bottom_n = ps.min_tension_bottom_n.min(tension_bottom);
+        if let Some(tr) = trace {
+            tr.t_s.push(t);
+            tr.x_m.push(s.x);
+            tr.y_m.push(s.y);
+            tr.vx_m_s.push(s.vx);
+            tr.vy_m_s.push(s.vy);
+            tr.ax_m_s2.push(i.ax);
+            tr.ay_m_s2.push(i.ay);
+            tr.hook_load_n.push(i.hook_n);
+            tr.tension_top_n.push(tension_top);
+            tr.tension_bottom_n.push(tension_bottom);
+            tr.guide_friction_n.push(i.rx);
+            tr.bha_friction_n.push(wall);
+            tr.mud_force_n.push(mud);
+            tr.swab_pressure_pa.push(p);
+            tr.block_command_m.push(model.hoist.command_m(t));
+            tr.top_stuck.push(top.is_stuck());
+            tr.bha_stuck.push(bot.is_stuck());
+            tr.gel_broken.push(gel_broken);
+        }
+    };
+
+    record(
+        &mut peaks,
+        Some(&mut trace),
+        0.0,
+        &y,
+        top,
+        bot,
+        &bha,
+        gel_broken,
+    );
+    out_k += 1;
+
+    let rhs_for = |top: Contact, bot: Contact, bha: crate::friction::CoulombContact| {
+        move |t: f64, y: &[f64; N], dy: &mut [f64; N]| {
+            let s = state_of(y);
+            let i = model.evaluate(t, &s, top, bot, &bha);
+            dy[0] = s.vx;
+            dy[1] = s.vy;
+            dy[2] = i.ax;
+            dy[3] = i.ay;
+            dy[4] = i.hook_n * s.vx;
+            dy[5] = model.damping_n_s_m * (s.vx - s.vy).powi(2)
+                - i.mud_viscous_n * s.vy
+                - i.rx * s.vx
+                - i.ry * s.vy;
+        }
+    };
+    let events_of = |t: f64,
+                     y: &[f64; N],
+                     top: Contact,
+                     bot: Contact,
+                     bha: &crate::friction::CoulombContact|
+     -> [Option<f64>; 2] {
+        let s = state_of(y);
+        let i = model.evaluate(t, &s, top, bot, bha);
+        [
+            event_value(top, s.vx, i.rx, model.guide.static_limit_n),
+            event_value(bot, s.vy, i.ry, bha.static_limit_n),
+        ]
+    };
+
+    let mut f = rhs_for(top, bot, bha);
+    let mut k1 = [0.0; N];
+    f(t, &y, &mut k1);
+    let mut h = initial_step(&y, &k1, &tol, h_max);
+    let max_events = 200_000usize;
+    let h_min_rel = 1e-13;
+
+    while t < t_end {
+        while next_bp < breakpoints.len() && breakpoints[next_bp] <= t * (1.0 + 1e-15) {
+            next_bp += 1;
+        }
+        let t_stop = breakpoints.get(next_bp).copied().unwrap_or(t_end);
+        let to_stop = t_stop - t;
+        let hit_stop = h >= to_stop * (1.0 - 1e-12);
+        let h_try = if hit_stop { to_stop } else { h.min(h_max) };
+        let a = attempt(&mut f, t, &y, &k1, h_try, &tol);
+        let finite = a.y1.iter().all(|v| v.is_finite());
+        if !(a.error <= 1.0 && finite) {
+            peaks.s.steps_rejected += 1;
+            h = h_try * if finite { step_factor(a.error) } else { 0.25 };
+            if h < h_min_rel * t.abs().max(1.0) {
+                return Err(SimulationError::StepFailed {
+                    t_s: t,
+                    reason: if finite {
+                        format!("step size {h:.3e} s is too small for the tolerance")
+                    } else {
+                        "the state became NaN or infinite".into()
+                    },
+                });
+            }
+            continue;
+        }
+        peaks.s.steps_accepted += 1;
+        let t1 = if hit_stop { t_stop } else { t + h_try };
+        // Switching events within the step.
+        let g0 = events_of(t, &y, top, bot, &bha);
+        let g1 = events_of(t1, &a.y1, top, bot, &bha);
+        let mut event: Option<(f64, usize)> = None;
+        for b in 0..2 {
+            if let (Some(v0), Some(v1)) = (g0[b], g1[b]) {
+                if crossed(v0, v1) {
+                    let te = locate(&a.dense, t, t1, |tt| {
+                        let yy = a.dense.at(tt);
+                        events_of(tt, &yy, top, bot, &bha)[b].unwrap_or(1.0)
+                    });
+                    if event.is_none_or(|(tb, _)| te < tb) {
+                        event = Some((te, b));
+                    }
+                }
+            }
+        }
+        let (t_new, y_new) = match event {
+            Some((te, _)) => (te, a.dense.at(te)),
+            None => (t1, a.y1),
+        };
+        // Output rows in (t, t_new].
+        while out_k <= n_out {
+            let to = out_k as f64 * dt_out;
+            if to > t_new * (1.0 + 1e-14) {
+                break;
+            }
+            let yo = if to >= t_new { y_new } else { a.dense.at(to) };
+            record(
+                &mut peaks,
+                Some(&mut trace),
+                to,
+                &yo,
+                top,
+                bot,
+                &bha,
+                gel_broken,
+            );
+            out_k += 1;
+        }
+        record(&mut peaks, None, t_new, &y_new, top, bot, &bha, gel_broken);
+        t = t_new;
+        y = y_new;
+        match event {
+            Some((_, body)) => {
+                peaks.s.switching_events += 1;
+                if peaks.s.switching_events > max_events {
+                    return Err(SimulationError::TooManyEvents {
+                        t_s: t,
+                        events: peaks.s.switching_events,
+                    });
+                }
+                // A velocity reached zero: it is zero.
+                let mode = if body == 0 { top } else { bot };
+                if matches!(mode, Contact::Sliding(_)) {
+                    y[2 + body] = 0.0;
+                }
+                let s = state_of(&y);
+                let (nt, nb) = model
+                    .consistent_modes(t, &s, &bha)
+                    .ok_or(SimulationError::NoConsistentContact { t_s: t })?;
+                if top.is_stuck() && !nt.is_stuck() && peaks.s.top_breakaway_time_s.is_none() {
+                    peaks.s.top_breakaway_time_s = Some(t);
+                }
+                if bot.is_stuck() != nb.is_stuck() {
+                    peaks.s.bha_stick_slip_transitions += 1;
+                }
+                if bot.is_stuck() && !nb.is_stuck() {
+                    if peaks.s.bha_breakaway_time_s.is_none() {
+                        peaks.s.bha_breakaway_time_s = Some(t);
+                    }
+                    if !gel_broken {
+                        gel_broken = true;
+                        bha = model.bha_contact(true);
+                    }
+                }
+                top = nt;
+                bot = nb;
+                f = rhs_for(top, bot, bha);
+                f(t, &y, &mut k1);
+                h = h_try.min(h_max);
+            }
+            None => {
+                k1 = a.k7;
+                h = h_try * step_factor(a.error);
+            }
+        }
+        if t / t_end - last_progress >= 0.01 {
+            last_progress = t / t_end;
+            progress(last_progress);
+        }
+    }
+    // Any output time left at the very end (rounding).
+    while out_k <= n_out {
+        record(
+            &mut peaks,
+            Some(&mut trace),
+            out_k as f64 * dt_out,
+            &y,
+            top,
+            bot,
+            &bha,
+            gel_broken,
+        );
+        out_k += 1;
+    }
+    progress(1.0);
+    let s_end = state_of(&y);
+    let mut summary = peaks.s;
+    summary.final_x_m = s_end.x;
+    summary.final_y_m = s_end.y;
+    summary.energy_input_j = y[4];
+    summary.energy_dissipated_j = y[5];
+    let e_end = model.kinetic_energy(&s_end) + model.potential_energy(&s_end);
+    summary.energy_balance_error_j = (e_end - e0) - (y[4] - y[5]);
+    if s0 != State::default() && summary.top_breakaway_time_s.is_none() && !trace.top_stuck[0] {
+        summary.top_breakaway_time_s = Some(0.0);
+    }
+    if summary.bha_breakaway_time_s.is_none() && !trace.bha_stuck[0] {
+        summary.bha_breakaway_time_s = Some(0.0);
+    }
+    if summary.top_breakaway_time_s.is_none() && !trace.top_stuck[0] {
+        summary.top_breakaway_time_s = Some(0.0);
+    }
+    Ok(Simulation { trace, summary })
+}
+
+/// First time in (t0, t1] where `g` turns non-positive, by bisection on the dense output:
+/// returns the right end of a bracket no wider than ~1e-13 relative, where the switching
+/// condition already holds.
+fn locate<const M: usize>(_d: &Dense<M>, t0: f64, t1: f64, mut g: impl FnMut(f64) -> f64) -> f64 {
+    let (mut lo, mut hi) = (t0, t1);
+    for _ in 0..200 {
+        if hi - lo <= 1e-13 * hi.abs().max(1.0) {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}

@@ -1,0 +1,474 @@
+//! The paper's two-mass model of platform, drill string and BHA (its eq. 26), derived again
+//! from its energies (eqs. 5, 6, 12) with consistent signs. See docs/model.md.
+//!
+//! Coordinates: x = platform (topdrive) displacement, y = BHA displacement, both up
+//! positive, from the static state. With the linear shape function of eq. 4 the pipe's
+//! kinetic energy gives the consistent mass matrix [M/3 M/6; M/6 M/3]:
+//!
+//! ```text
+//! m1 x'' + (M/6) y'' + c (x' - y') + k (x - y) = F_hook(t, x, x') - W_EE - W_pipe - W_AA + R_x
+//! (M/6) x'' + m2 y'' - c (x' - y') - k (x - y) = F_mud,visc(y') + R_y
+//! ```
+//!
+//! m1 = m_EE + M/3, m2 = m_AA + M/3 with masses in air (plus the mud carried in the closed
+//! bore), weights buoyed (eq. 1); the static stretch k f = W_AA + W_pipe/2 (eq. 9) has
+//! been absorbed so that x = y = 0 is the rest state under the static hook load. R_x and
+//! R_y are the set-valued Coulomb forces: guide friction at the platform; wellbore friction
+//! plus gel or yield resistance of the mud at the BHA.
+
+use crate::damping;
+use crate::friction::{wellbore_normal_force, CoulombContact};
+use crate::geometry::{annular_sections, ring_area, StringMasses};
+use crate::hoisting::{ForceTable, Hoist, LineDrive, SpeedProfile};
+use crate::modes::two_dof_frequencies;
+use crate::rheology::Bingham;
+use crate::scenario::{HoistInput, Scenario};
+use crate::swab::SwabModel;
+use serde::Serialize;
+
+/// Contact state of one body.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum Contact {
+    /// At rest, held by static friction.
+    Stuck,
+    /// Sliding in direction +1 (up) or -1 (down) against kinetic friction.
+    Sliding(f64),
+    /// No friction at all: moves freely, never sticks.
+    Free,
+}
+
+impl Contact {
+    pub fn is_stuck(self) -> bool {
+        matches!(self, Contact::Stuck)
+    }
+}
+
+/// Kinematic state.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct State {
+    pub x: f64,
+    pub y: f64,
+    pub vx: f64,
+    pub vy: f64,
+}
+
+/// Everything the equations give at one instant in one contact mode.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Instant {
+    pub hook_n: f64,
+    pub ax: f64,
+    pub ay: f64,
+    /// Contact force at the platform (guide friction), up positive.
+    pub rx: f64,
+    /// Contact force at the BHA (wellbore friction + gel/yield), up positive.
+    pub ry: f64,
+    /// Speed-dependent mud force on the BHA (swab/surge), up positive.
+    pub mud_viscous_n: f64,
+    /// String force k (x - y) + c (x' - y') beyond the static tension.
+    pub spring_n: f64,
+}
+
+/// The model with every coefficient in SI.
+#[derive(Debug)]
+pub struct TwoMass {
+    /// m_EE: topdrive, travelling block and hook.
+    pub top_mass_kg: f64,
+    /// M: drill-pipe mass in air (tool joints included).
+    pub pipe_mass_kg: f64,
+    /// m_AA: BHA mass in air.
+    pub bha_mass_kg: f64,
+    pub top_weight_n: f64,
+    pub pipe_weight_n: f64,
+    pub bha_weight_n: f64,
+    /// k = EA/L of the drill pipe.
+    pub stiffness_n_m: f64,
+    /// Total string damping: viscous plus structural equivalent.
+    pub damping_n_s_m: f64,
+    /// Structural part of `damping_n_s_m`.
+    pub structural_damping_n_s_m: f64,
+    /// Angular frequency at which the loss factor was turned into a dashpot.
+    pub structural_reference_rad_s: f64,
+    pub guide: CoulombContact,
+    /// Wellbore (wall) friction at the BHA.
+    pub wall: CoulombContact,
+    pub swab: SwabModel,
+    pub hoist: Hoist,
+}
+
+impl TwoMass {
+    /// Build the model of a validated scenario.
+    pub fn new(s: &Scenario) -> Self {
+        let g = crate::GRAVITY_M_S2;
+        let sm = StringMasses::new(s);
+        let top_mass_kg = s.rig.topdrive_mass_kg + s.rig.block_mass_kg + s.rig.hook_mass_kg;
+        let pipe_mass_kg = sm.pipe_steel_mass_kg;
+        let bha_mass_kg = sm.bha_steel_mass_kg;
+        let ea = s.string.youngs_modulus_pa
+            * ring_area(
+                s.string.pipe_outer_diameter_m,
+                s.string.pipe_inner_diameter_m,
+            );
+        let stiffness_n_m = ea / sm.pipe_length_m;
+        let top_weight_n = top_mass_kg * g;
+        let total_weight = top_weight_n + sm.pipe_buoyed_weight_n + sm.bha_buoyed_weight_n;
+        let m1 = top_mass_kg + pipe_mass_kg / 3.0;
+        let m12 = pipe_mass_kg / 6.0;
+        let m2 = bha_mass_kg + pipe_mass_kg / 3.0;
+        let k = stiffness_n_m;
+        let hoist = match &s.hoist {
+            HoistInput::BlockSpeed {
+                start_s,
+                speed_m_s,
+                ramp_up_s,
+                ramp_down_s,
+                travel_m,
+            } => {
+                let mut drive = LineDrive::new(&s.rig.line, total_weight);
+                let kh = drive.stiffness(0.0);
+                drive.damping_n_s_m =
+                    damping::coefficient_for_ratio(s.rig.line.damping_ratio, kh, m1);
+                Hoist::Line {
+                    drive,
+                    profile: SpeedProfile::new(
+                        *start_s,
+                        *speed_m_s,
+                        *ramp_up_s,
+                        *ramp_down_s,
+                        *travel_m,
+                    ),
+                }
+            }
+            HoistInput::Force { table } => Hoist::Force(ForceTable {
+                rows: table.clone(),
+            }),
+        };
+        // The elastic mode: lowest non-zero frequency of the undamped linearised model.
+        let kh = match &hoist {
+            Hoist::Line { drive, .. } => drive.stiffness(0.0),
+            Hoist::Force(_) => 0.0,
+        };
+        let w = two_dof_frequencies([[m1, m12], [m12, m2]], [[k + kh, -k], [-k, k]]);
+        let omega_ref = if w[0] > 1e-9 * w[1] { w[0] } else { w[1] };
+        let structural =
+            damping::equivalent_viscous_coefficient(s.damping.loss_factor, k, omega_ref);
+        let normal = wellbore_normal_force(
+            s.friction.normal_force,
+            sm.pipe_buoyed_weight_n + sm.bha_buoyed_weight_n,
+            s.well.inclination_rad,
+        );
+        let swab = SwabModel::new(
+            &annular_sections(s),
+            s.mud.clinging_constant,
+            s.mud.gel_strength_pa,
+            Box::new(Bingham {
+                plastic_viscosity_pa_s: s.mud.plastic_viscosity_pa_s,
+                yield_point_pa: s.mud.yield_point_pa,
+            }),
+        );
+        Self {
+            top_mass_kg,
+            pipe_mass_kg,
+            bha_mass_kg,
+            top_weight_n,
+            pipe_weight_n: sm.pipe_buoyed_weight_n,
+            bha_weight_n: sm.bha_buoyed_weight_n,
+            stiffness_n_m,
+            damping_n_s_m: s.damping.viscous_coefficient_n_s_m + structural,
+            structural_damping_n_s_m: structural,
+            structural_reference_rad_s: omega_ref,
+            guide: CoulombContact::from_coefficients(
+                s.rig.guide_static_coefficient,
+                s.rig.guide_kinetic_coefficient,
+                s.rig.guide_normal_force_n,
+            ),
+            wall: CoulombContact::from_coefficients(
+                s.friction.static_coefficient,
+                s.friction.kinetic_coefficient,
+                normal,
+            ),
+            swab,
+            hoist,
+        }
+    }
+
+    /// Mass matrix entries (m11, m12, m22).
+    pub fn mass_matrix(&self) -> (f64, f64, f64) {
+        (
+            self.top_mass_kg + self.pipe_mass_kg / 3.0,
+            self.pipe_mass_kg / 6.0,
+            self.bha_mass_kg + self.pipe_mass_kg / 3.0,
+        )
+    }
+
+    /// Static hook load W_EE + W_pipe + W_AA.
+    pub fn static_hook_load_n(&self) -> f64 {
+        self.top_weight_n + self.pipe_weight_n + self.bha_weight_n
+    }
+
+    /// Static stretch of the pipe, eq. 9: f = (W_AA + W_pipe/2)/k with buoyed weights.
+    pub fn static_stretch_m(&self) -> f64 {
+        (self.bha_weight_n + 0.5 * self.pipe_weight_n) / self.stiffness_n_m
+    }
+
+    /// The BHA contact as a Coulomb contact for the current gel state: wall friction plus
+    /// the mud's resistance at rest (the gel until it breaks, then the yield stress).
+    pub fn bha_contact(&self, gel_broken: bool) -> CoulombContact {
+        let mud_static = if gel_broken {
+            self.swab.yield_force_n()
+        } else {
+            self.swab.gel_force_n().max(self.swab.yield_force_n())
+        };
+        CoulombContact {
+            static_limit_n: self.wall.static_limit_n + mud_static,
+            kinetic_n: self.wall.kinetic_n + self.swab.yield_force_n(),
+        }
+    }
+
+    /// Accelerations and contact forces in a given contact mode.
+    pub fn evaluate(
+        &self,
+        t: f64,
+        s: &State,
+        top: Contact,
+        bottom: Contact,
+        bha: &CoulombContact,
+    ) -> Instant {
+        let (m11, m12, m22) = self.mass_matrix();
+        let hook_n = self.hoist.force(t, s.x, s.vx);
+        let spring_n = self.stiffness_n_m * (s.x - s.y) + self.damping_n_s_m * (s.vx - s.vy);
+        let mud_viscous_n = self.swab.viscous_force_n(s.vy);
+        let qx = hook_n - self.static_hook_load_n() - spring_n;
+        let qy = spring_n + mud_viscous_n;
+        let kin = |c: Contact, contact: &CoulombContact| match c {
+            Contact::Sliding(d) => contact.sliding_force(d),
+            _ => 0.0,
+        };
+        let (ax, ay, rx, ry) = match (top.is_stuck(), bottom.is_stuck()) {
+            (false, false) => {
+                let rx = kin(top, &self.guide);
+                let ry = kin(bottom, bha);
+                let det = m11 * m22 - m12 * m12;
+                let fx = qx + rx;
+                let fy = qy + ry;
+                (
+                    (m22 * fx - m12 * fy) / det,
+                    (m11 * fy - m12 * fx) / det,
+                    rx,
+                    ry,
+                )
+            }
+            (true, false) => {
+                let ry = kin(bottom, bha);
+                let ay = (qy + ry) / m22;
+                (0.0, ay, m12 * ay - qx, ry)
+            }
+            (false, true) => {
+                let rx = kin(top, &self.guide);
+                let ax = (qx + rx) / m11;
+                (ax, 0.0, rx, m12 * ax - qy)
+            }
+            (true, true) => (0.0, 0.0, -qx, -qy),
+        };
+        Instant {
+            hook_n,
+            ax,
+            ay,
+            rx,
+            ry,
+            mud_viscous_n,
+            spring_n,
+        }
+    }
+
+    /// Contact modes consistent with the state: a moving body slides against its velocity;
+    /// a body at rest stays stuck if its contact can hold it, else it starts sliding in the
+    /// direction its acceleration then takes. Stuck states are preferred (Karnopp 1985;
+    /// with two bodies the nine combinations are tried in order, which solves the small
+    /// linear complementarity problem exactly).
+    pub fn consistent_modes(
+        &self,
+        t: f64,
+        s: &State,
+        bha: &CoulombContact,
+    ) -> Option<(Contact, Contact)> {
+        let candidates = |v: f64, c: &CoulombContact| -> Vec<Contact> {
+            if c.is_frictionless() {
+                vec![Contact::Free]
+            } else if v > 0.0 {
+                vec![Contact::Sliding(1.0)]
+            } else if v < 0.0 {
+                vec![Contact::Sliding(-1.0)]
+            } else {
+                vec![
+                    Contact::Stuck,
+                    Contact::Sliding(1.0),
+                    Contact::Sliding(-1.0),
+                ]
+            }
+        };
+        let tops = candidates(s.vx, &self.guide);
+        let bots = candidates(s.vy, bha);
+        // Order: fewest bodies starting to slide first.
+        let mut combos: Vec<(Contact, Contact, usize)> = Vec::with_capacity(9);
+        for &a in &tops {
+            for &b in &bots {
+                let starts =
+                    |c: Contact, v: f64| usize::from(matches!(c, Contact::Sliding(_)) && v == 0.0);
+                combos.push((a, b, starts(a, s.vx) + starts(b, s.vy)));
+            }
+        }
+        combos.sort_by_key(|c| c.2);
+        combos.into_iter().find_map(|(a, b, _)| {
+            let i = self.evaluate(t, s, a, b, bha);
+            let ok = |c: Contact, v: f64, r: f64, acc: f64, contact: &CoulombContact| match c {
+                Contact::Stuck => contact.can_hold(r),
+                Contact::Sliding(d) if v == 0.0 => acc * d > 0.0,
+                _ => true,
+            };
+            (ok(a, s.vx, i.rx, i.ax, &self.guide) && ok(b, s.vy, i.ry, i.ay, bha)).then_some((a, b))
+        })
+    }
+
+    /// Kinetic energy 1/2 v^T M v.
+    pub fn kinetic_energy(&self, s: &State) -> f64 {
+        let (m11, m12, m22) = self.mass_matrix();
+        0.5 * (m11 * s.vx * s.vx + 2.0 * m12 * s.vx * s.vy + m22 * s.vy * s.vy)
+    }
+
+    /// Potential energy relative to the rest state: string strain energy beyond the static
+    /// stretch plus the weights lifted: 1/2 k (x - y)^2 + W_total x (constants dropped;
+    /// eqs. 6-8 with the static stretch absorbed).
+    pub fn potential_energy(&self, s: &State) -> f64 {
+        0.5 * self.stiffness_n_m * (s.x - s.y).powi(2) + self.static_hook_load_n() * s.x
+    }
+
+    /// Undamped natural frequencies (rad/s) of the linearised model with the hoist as it
+    /// holds the string at rest (line spring at the top, or free top under a force).
+    pub fn natural_frequencies(&self) -> [f64; 2] {
+        let (m11, m12, m22) = self.mass_matrix();
+        let k = self.stiffness_n_m;
+        let kh = match &self.hoist {
+            Hoist::Line { drive, .. } => drive.stiffness(0.0),
+            Hoist::Force(_) => 0.0,
+        };
+        two_dof_frequencies([[m11, m12], [m12, m22]], [[k + kh, -k], [-k, k]])
+    }
+}
+
+/// The model a scenario becomes, with its derived quantities (what `tripsim check` prints).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModelReport {
+    /// Drill-pipe length L (string length less the BHA).
+    pub pipe_length_m: f64,
+    pub pipe_plain_mass_per_length_kg_m: f64,
+    /// Adjusted (tool joints included) mass per length in air.
+    pub pipe_mass_per_length_kg_m: f64,
+    pub buoyancy_factor: f64,
+    pub string_mass_in_air_kg: f64,
+    /// Buoyed string weight divided by g.
+    pub string_mass_buoyed_kg: f64,
+    pub pipe_mass_in_air_kg: f64,
+    pub bha_mass_in_air_kg: f64,
+    pub bha_length_m: f64,
+    pub pipe_buoyed_weight_n: f64,
+    pub bha_buoyed_weight_n: f64,
+    pub travelling_mass_kg: f64,
+    /// Axial stiffness EA of the pipe body.
+    pub ea_n: f64,
+    /// k = EA / L.
+    pub stiffness_n_m: f64,
+    /// Eq. 9: f = (W_AA + W_pipe/2)/k.
+    pub static_stretch_m: f64,
+    /// W_EE + W_pipe + W_AA.
+    pub hook_load_at_rest_n: f64,
+    /// Axial wave speed c = sqrt(E A / m_adj).
+    pub wave_speed_m_s: f64,
+    /// Two-mass natural frequencies with the hoist holding the string, Hz.
+    pub natural_frequencies_hz: [f64; 2],
+    /// Continuum first mode, top fixed, BHA as tip mass, Hz.
+    pub fixed_top_continuum_frequency_hz: f64,
+    /// Two-mass model, top fixed: sqrt(k/(m_AA + M/3)) / 2 pi, Hz.
+    pub fixed_top_two_mass_frequency_hz: f64,
+    /// Line stiffness at the hook at the start (null under a prescribed force).
+    pub line_stiffness_n_m: Option<f64>,
+    pub block_efficiency: f64,
+    pub fast_line_tension_hoisting_n: f64,
+    pub derrick_load_hoisting_n: f64,
+    pub guide_friction: CoulombContact,
+    pub wall_friction: CoulombContact,
+    pub gel_breaking_force_n: f64,
+    pub gel_breaking_pressure_pa: f64,
+    pub mud_yield_force_n: f64,
+    /// Static resistance at the BHA before it moves: wall friction plus gel (or yield).
+    pub bha_static_resistance_n: f64,
+    pub damping_n_s_m: f64,
+    pub structural_damping_n_s_m: f64,
+    pub structural_reference_hz: f64,
+}
+
+impl TwoMass {
+    /// Derived quantities of this model for a scenario it was built from.
+    pub fn report(&self, s: &Scenario) -> ModelReport {
+        use crate::geometry::plain_mass_per_length;
+        use crate::hoisting::{block_efficiency, derrick_load, fast_line_tension};
+        use crate::modes::fixed_top_bar_frequency_hz;
+        let g = crate::GRAVITY_M_S2;
+        let sm = StringMasses::new(s);
+        let ea = self.stiffness_n_m * sm.pipe_length_m;
+        let wave_speed = (ea / s.string.pipe_mass_per_length_kg_m).sqrt();
+        let w = self.natural_frequencies();
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let (_, _, m22) = self.mass_matrix();
+        let lines = s.rig.line.lines_strung;
+        let eff = block_efficiency(s.rig.line.sheave_efficiency, lines);
+        let hook = self.static_hook_load_n();
+        let bha0 = self.bha_contact(false);
+        ModelReport {
+            pipe_length_m: sm.pipe_length_m,
+            pipe_plain_mass_per_length_kg_m: plain_mass_per_length(
+                s.string.pipe_outer_diameter_m,
+                s.string.pipe_inner_diameter_m,
+                s.string.steel_density_kg_m3,
+            ),
+            pipe_mass_per_length_kg_m: s.string.pipe_mass_per_length_kg_m,
+            buoyancy_factor: sm.buoyancy_factor,
+            string_mass_in_air_kg: sm.pipe_steel_mass_kg + sm.bha_steel_mass_kg,
+            string_mass_buoyed_kg: (self.pipe_weight_n + self.bha_weight_n) / g,
+            pipe_mass_in_air_kg: sm.pipe_steel_mass_kg,
+            bha_mass_in_air_kg: sm.bha_steel_mass_kg,
+            bha_length_m: s.bha_length_m(),
+            pipe_buoyed_weight_n: self.pipe_weight_n,
+            bha_buoyed_weight_n: self.bha_weight_n,
+            travelling_mass_kg: self.top_mass_kg,
+            ea_n: ea,
+            stiffness_n_m: self.stiffness_n_m,
+            static_stretch_m: self.static_stretch_m(),
+            hook_load_at_rest_n: hook,
+            wave_speed_m_s: wave_speed,
+            natural_frequencies_hz: [w[0] / two_pi, w[1] / two_pi],
+            fixed_top_continuum_frequency_hz: fixed_top_bar_frequency_hz(
+                sm.pipe_length_m,
+                wave_speed,
+                sm.pipe_steel_mass_kg,
+                sm.bha_steel_mass_kg,
+            ),
+            fixed_top_two_mass_frequency_hz: (self.stiffness_n_m / m22).sqrt() / two_pi,
+            line_stiffness_n_m: match &self.hoist {
+                Hoist::Line { drive, .. } => Some(drive.stiffness(0.0)),
+                Hoist::Force(_) => None,
+            },
+            block_efficiency: eff,
+            fast_line_tension_hoisting_n: fast_line_tension(hook, eff, lines),
+            derrick_load_hoisting_n: derrick_load(hook, eff, lines),
+            guide_friction: self.guide,
+            wall_friction: self.wall,
+            gel_breaking_force_n: self.swab.gel_force_n(),
+            gel_breaking_pressure_pa: self.swab.gel_pressure_pa(s.mud.gel_strength_pa),
+            mud_yield_force_n: self.swab.yield_force_n(),
+            bha_static_resistance_n: bha0.static_limit_n,
+            damping_n_s_m: self.damping_n_s_m,
+            structural_damping_n_s_m: self.structural_damping_n_s_m,
+            structural_reference_hz: self.structural_reference_rad_s / two_pi,
+        }
+    }
+}
