@@ -101,6 +101,14 @@ fn published_4500m_case_stiffness_stretch_and_frequencies() {
     s.string.bha[0].mass_kg = 20_000.0;
     let m = TwoMass::new(&s);
     let r = m.report(&s);
+    eprintln!(
+        "published case: k {} N/m, f {} m, continuum {} Hz, two-mass {} Hz, c/4L {} Hz",
+        r.stiffness_n_m,
+        r.static_stretch_m,
+        r.fixed_top_continuum_frequency_hz,
+        r.fixed_top_two_mass_frequency_hz,
+        r.wave_speed_m_s / (4.0 * 4500.0)
+    );
     assert!(
         (r.stiffness_n_m - 1.63e5).abs() < 0.005e5,
         "k = {}",
