@@ -95,7 +95,8 @@ fn check(input: &Input, json: bool) -> Result<()> {
     let model = tripsim::two_mass::TwoMass::new(&scenario);
     let derived = model.report(&scenario);
     if json {
-        let doc = serde_json::json!({ "scenario": scenario, "derived": derived });
+        let doc =
+            output::unit_keys(serde_json::json!({ "scenario": scenario, "derived": derived }));
         println!("{}", serde_json::to_string_pretty(&doc)?);
     } else {
         println!("scenario {name}: valid");
@@ -106,6 +107,7 @@ fn check(input: &Input, json: bool) -> Result<()> {
 
 fn run(input: &Input, out: &std::path::Path) -> Result<()> {
     let (scenario, name) = input.load()?;
+    output::check_target(out)?;
     let started = std::time::Instant::now();
     let bar = report::Progress::new(started);
     let sim = tripsim::simulation::simulate(&scenario, &mut |f| bar.update(f))
@@ -120,7 +122,7 @@ fn run(input: &Input, out: &std::path::Path) -> Result<()> {
         report::summary_table(&name, &sim.summary, elapsed, scenario.solver.duration_s)
     );
     println!(
-        "wrote {}/ (trace.csv, summary.json, displacement, velocity, acceleration .png/.svg)",
+        "wrote {}/ (trace.csv, summary.json, displacement, velocity, acceleration, tension .png/.svg)",
         out.display()
     );
     Ok(())

@@ -1,8 +1,8 @@
 //! Writing a run's files: trace.csv, summary.json and the figures, atomically.
 //!
 //! Everything is written into a fresh temporary directory beside the target, which then
-//! replaces the target in one rename: a failed run leaves no half-written files, and the
-//! previous results stay until new ones are complete.
+//! replaces the target in one rename: a failed run leaves no half-written files (and no
+//! temporary directories), and the previous results stay until new ones are complete.
 
 use crate::plot::{write_figure, Figure};
 use anyhow::{Context, Result};
@@ -33,54 +33,77 @@ pub const TRACE_COLUMNS: [&str; 18] = [
     "gel_broken",
 ];
 
+/// Refuse an output path that cannot be replaced as a directory: `.`/`..`, or an existing
+/// file (which a typo would otherwise silently delete). Cheap; call it before simulating.
+pub fn check_target(out: &Path) -> Result<()> {
+    if out.file_name().is_none() {
+        anyhow::bail!(
+            "--out {}: name a directory to create or replace, not . or ..",
+            out.display()
+        );
+    }
+    if out.exists() && !out.is_dir() {
+        anyhow::bail!(
+            "--out {}: exists and is not a directory; not replacing it",
+            out.display()
+        );
+    }
+    Ok(())
+}
+
 pub fn write_run(
     out: &Path,
     scenario: &Scenario,
     model: &ModelReport,
     sim: &Simulation,
 ) -> Result<()> {
+    check_target(out)?;
     let parent = match out.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => std::path::PathBuf::from("."),
     };
     std::fs::create_dir_all(&parent)
         .with_context(|| format!("cannot create {}", parent.display()))?;
-    let tmp = tempfile::Builder::new()
-        .prefix(".tripsim-out-")
-        .tempdir_in(&parent)
-        .with_context(|| {
-            format!(
-                "cannot create a temporary directory in {}",
-                parent.display()
-            )
-        })?;
+    let temp_dir = |prefix: &str| {
+        tempfile::Builder::new()
+            .prefix(prefix)
+            .tempdir_in(&parent)
+            .with_context(|| {
+                format!(
+                    "cannot create a temporary directory in {}",
+                    parent.display()
+                )
+            })
+    };
+    // Both temporary directories remove themselves when dropped, on every error path.
+    let tmp = temp_dir(".tripsim-out-")?;
     write_trace(&tmp.path().join("trace.csv"), sim)?;
     write_summary(&tmp.path().join("summary.json"), scenario, model, sim)?;
     write_figures(tmp.path(), sim)?;
-    // Swap in the new results.
-    let staged = tmp.keep();
-    let old = parent.join(format!(
-        ".tripsim-old-{}",
-        out.file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default()
-    ));
-    if out.exists() {
-        if old.exists() {
-            std::fs::remove_dir_all(&old).ok();
-        }
+    // Swap in the new results: the old ones go into a unique directory that is deleted
+    // afterwards, or moved back if the new ones cannot take their place.
+    let trash = temp_dir(".tripsim-old-")?;
+    let old = trash.path().join("old");
+    let had_old = out.exists();
+    if had_old {
         std::fs::rename(out, &old)
             .with_context(|| format!("cannot move the old {} aside", out.display()))?;
     }
-    if let Err(e) = std::fs::rename(&staged, out) {
-        std::fs::remove_dir_all(&staged).ok();
-        if old.exists() {
+    if let Err(e) = std::fs::rename(tmp.path(), out) {
+        if had_old {
             std::fs::rename(&old, out).ok();
         }
         return Err(e).with_context(|| format!("cannot move the results to {}", out.display()));
     }
-    if old.exists() {
-        std::fs::remove_dir_all(&old).ok();
+    // The staged directory is now `out`; don't let the guard try to delete it.
+    let _ = tmp.keep();
+    // The new results are in place; a leftover of the old ones is worth a warning only.
+    let trash_path = trash.path().to_path_buf();
+    if let Err(e) = trash.close() {
+        eprintln!(
+            "warning: cannot remove the previous results in {}: {e}",
+            trash_path.display()
+        );
     }
     Ok(())
 }
@@ -121,6 +144,7 @@ fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
 }
 
 /// Spell SI unit suffixes as the units are written: `_n` -> `_N`, `_pa` -> `_Pa`, ...
+/// (the library names fields in snake case; the files use the units' own spelling).
 fn unit_case(key: &str) -> String {
     const SUFFIXES: [(&str, &str); 7] = [
         ("_n_s_m", "_N_s_m"),
@@ -139,7 +163,7 @@ fn unit_case(key: &str) -> String {
     key.to_string()
 }
 
-fn unit_keys(v: serde_json::Value) -> serde_json::Value {
+pub fn unit_keys(v: serde_json::Value) -> serde_json::Value {
     match v {
         serde_json::Value::Object(map) => serde_json::Value::Object(
             map.into_iter()

@@ -41,6 +41,20 @@ impl fmt::Display for ScenarioError {
 
 impl std::error::Error for ScenarioError {}
 
+/// A TOML syntax error in one line: toml's own message draws the offending line over
+/// several lines; say where it is instead.
+fn toml_syntax_reason(text: &str, e: &toml::de::Error) -> String {
+    let message = e.message().split_whitespace().collect::<Vec<_>>().join(" ");
+    match e.span().and_then(|span| text.get(..span.start)) {
+        Some(before) => {
+            let line = before.matches('\n').count() + 1;
+            let column = before.rsplit('\n').next().unwrap_or("").chars().count() + 1;
+            format!("not valid TOML at line {line}, column {column}: {message}")
+        }
+        None => format!("not valid TOML: {message}"),
+    }
+}
+
 /// The validated scenario, SI units throughout.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Scenario {
@@ -205,7 +219,7 @@ impl Scenario {
     ) -> Result<Self, ScenarioError> {
         let mut table: toml::Table = text
             .parse()
-            .map_err(|e: toml::de::Error| ScenarioError::new("", format!("not valid TOML: {e}")))?;
+            .map_err(|e: toml::de::Error| ScenarioError::new("", toml_syntax_reason(text, &e)))?;
         for o in overrides {
             apply_override(&mut table, o)?;
         }

@@ -2,22 +2,70 @@
 //! with a unit ("4.5 in", "10.5 ppg"). Unknown keys are errors.
 
 use super::ScenarioError;
+use serde::de::{self, Deserializer, Visitor};
 use serde::Deserialize;
+use std::fmt;
 
 /// A dimensional value as written: a bare SI number or "number unit".
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(untagged)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Quantity {
     Number(f64),
     Text(String),
 }
 
 /// A loss factor: a number, or a material name of the paper's Table 1.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(untagged)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum LossFactor {
     Number(f64),
     Material(String),
+}
+
+/// Visitor for "a number or a string" values. Written by hand rather than
+/// `#[serde(untagged)]` so that a mismatch says what is expected instead of
+/// "data did not match any variant of untagged enum".
+struct NumberOrText<T> {
+    expecting: &'static str,
+    number: fn(f64) -> T,
+    text: fn(String) -> T,
+}
+
+impl<T> Visitor<'_> for NumberOrText<T> {
+    type Value = T;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.expecting)
+    }
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<T, E> {
+        Ok((self.number)(v))
+    }
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<T, E> {
+        Ok((self.number)(v as f64))
+    }
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<T, E> {
+        Ok((self.number)(v as f64))
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<T, E> {
+        Ok((self.text)(v.to_owned()))
+    }
+}
+
+impl<'de> Deserialize<'de> for Quantity {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(NumberOrText {
+            expecting: "a number (SI) or a string with a unit, e.g. \"4.5 in\"",
+            number: Quantity::Number,
+            text: Quantity::Text,
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for LossFactor {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(NumberOrText {
+            expecting: "a number or a material name, e.g. \"general_steel\"",
+            number: LossFactor::Number,
+            text: LossFactor::Material,
+        })
+    }
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -143,16 +191,45 @@ impl RawScenario {
         let de = toml::Value::Table(table);
         serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();
-            let key = if path == "." { String::new() } else { path };
+            let mut key = if path == "." { String::new() } else { path };
             let inner = e.into_inner().to_string();
             // toml's messages can span lines; keep the first.
-            let reason = inner
+            let mut reason = inner
                 .lines()
                 .next()
                 .unwrap_or("invalid value")
                 .trim()
                 .to_string();
-            ScenarioError::new(key, reason)
+            // serde names a missing field in the message, not in the path: move it there.
+            if let Some(field) = reason
+                .strip_prefix("missing field `")
+                .and_then(|r| r.strip_suffix('`'))
+            {
+                key = if key.is_empty() {
+                    field.to_string()
+                } else {
+                    format!("{key}.{field}")
+                };
+                reason = "missing: a required key".to_string();
+            }
+            ScenarioError::new(key, plain_words(&reason))
         })
     }
+}
+
+/// Say serde's Rust-type words in the scenario file's terms.
+fn plain_words(reason: &str) -> String {
+    let mut r = reason
+        .replace("unknown field", "unknown key")
+        .replace("expected f64", "expected a number")
+        .replace("expected i64", "expected an integer")
+        .replace("expected a sequence", "expected an array")
+        .replace(
+            "expected a tuple of size 2",
+            "expected a pair [time, force]",
+        );
+    if let Some(at) = r.find("expected struct Raw") {
+        r.replace_range(at.., "expected a table");
+    }
+    r
 }

@@ -1,0 +1,281 @@
+//! Command-line tests: run the real `tripsim` binary, each test in its own temporary
+//! working directory, and check the files it writes and the errors it reports.
+
+use assert_cmd::Command;
+use serde_json::Value;
+use std::path::Path;
+use std::process::Output;
+
+const EXAMPLE: &str = include_str!("../../../examples/paper-4500m.toml");
+const FIGURES: [&str; 4] = ["displacement", "velocity", "acceleration", "tension"];
+
+/// Run `tripsim ARGS` with `dir` as the working directory.
+fn tripsim(dir: &Path, args: &[&str]) -> Output {
+    Command::cargo_bin("tripsim")
+        .unwrap()
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Run and insist on success; returns stdout.
+fn ok(dir: &Path, args: &[&str]) -> String {
+    let o = tripsim(dir, args);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "tripsim {args:?} failed: {stderr}");
+    String::from_utf8(o.stdout).unwrap()
+}
+
+fn json(text: &str) -> Value {
+    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
+}
+
+fn num(v: &Value, pointer: &str) -> f64 {
+    v.pointer(pointer)
+        .and_then(Value::as_f64)
+        .unwrap_or_else(|| panic!("{pointer} is not a number"))
+}
+
+/// Sorted names of the entries of `dir`.
+fn listing(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+/// Every file a run writes.
+fn output_files() -> Vec<String> {
+    let mut files = vec!["summary.json".to_string(), "trace.csv".to_string()];
+    for f in FIGURES {
+        files.extend([format!("{f}.png"), format!("{f}.svg")]);
+    }
+    files.sort();
+    files
+}
+
+fn check_json(dir: &Path, args: &[&str]) -> Value {
+    json(&ok(dir, &[&["check", "--json"], args].concat()))
+}
+
+#[test]
+fn run_writes_every_output_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let stdout = ok(dir.path(), &["run", "--out", "out"]);
+    assert!(stdout.contains("BHA breakaway"), "{stdout}");
+    let out = dir.path().join("out");
+    assert_eq!(listing(dir.path()), ["out"]);
+    assert_eq!(listing(&out), output_files());
+
+    let trace = std::fs::read_to_string(out.join("trace.csv")).unwrap();
+    let mut lines = trace.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        header[..7],
+        ["t_s", "x_m", "y_m", "vx_m_s", "vy_m_s", "ax_m_s2", "ay_m_s2"]
+    );
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("trace.csv has no column {name}"))
+    };
+    for name in [
+        "hook_load_N",
+        "tension_top_N",
+        "tension_bottom_N",
+        "guide_friction_N",
+        "bha_friction_N",
+        "mud_force_N",
+        "swab_pressure_Pa",
+        "top_stuck",
+    ] {
+        col(name);
+    }
+    let rows: Vec<Vec<f64>> = lines
+        .enumerate()
+        .map(|(i, line)| {
+            let row: Vec<f64> = line
+                .split(',')
+                .map(|f| f.parse().unwrap_or_else(|_| panic!("row {i}: {f:?}")))
+                .collect();
+            assert_eq!(row.len(), header.len(), "row {i}: {line}");
+            row
+        })
+        .collect();
+    assert!(rows.len() > 100, "only {} rows", rows.len());
+
+    let summary = json(&std::fs::read_to_string(out.join("summary.json")).unwrap());
+    for key in [
+        "static_stretch_m",
+        "peak_hook_load_N",
+        "max_swab_pressure_Pa",
+        "peak_top_acceleration_m_s2",
+        "peak_bha_acceleration_m_s2",
+    ] {
+        assert!(num(&summary, &format!("/{key}")).is_finite(), "{key}");
+    }
+    assert_eq!(num(&summary, "/scenario/well/depth_m"), 4500.0);
+    // The BHA is stuck until its breakaway and moving at the first row at or after it.
+    let breakaway = num(&summary, "/bha_breakaway_time_s");
+    let (t, stuck) = (col("t_s"), col("bha_stuck"));
+    let first = rows.iter().position(|r| r[t] >= breakaway).unwrap();
+    assert!(first > 0, "breakaway {breakaway} s at the first row");
+    assert!(rows[..first].iter().all(|r| r[stuck] == 1.0));
+    assert_eq!(rows[first][stuck], 0.0, "at t = {} s", rows[first][t]);
+}
+
+#[test]
+fn runs_are_reproducible_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    ok(dir.path(), &["run", "--out", "a"]);
+    ok(dir.path(), &["run", "--out", "b"]);
+    for file in output_files() {
+        let read = |d: &str| std::fs::read(dir.path().join(d).join(&file)).unwrap();
+        assert!(read("a") == read("b"), "{file} differs between two runs");
+    }
+}
+
+#[test]
+fn run_replaces_the_output_directory_and_cleans_up() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("results").join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("stray.txt"), "old").unwrap();
+    ok(dir.path(), &["run", "--out", "results/out"]);
+    assert_eq!(listing(&out), output_files());
+    assert_eq!(listing(out.parent().unwrap()), ["out"]);
+
+    // An existing file is not replaced, and `.` cannot be; neither leaves anything behind.
+    std::fs::write(dir.path().join("file"), "mine").unwrap();
+    for target in ["file", "."] {
+        let o = tripsim(dir.path(), &["run", "--out", target]);
+        assert!(!o.status.success(), "--out {target} succeeded");
+        assert!(String::from_utf8_lossy(&o.stderr).contains("--out"));
+    }
+    assert_eq!(std::fs::read(dir.path().join("file")).unwrap(), b"mine");
+    assert_eq!(listing(dir.path()), ["file", "results"]);
+}
+
+#[test]
+fn check_prints_the_derived_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = ok(dir.path(), &["check"]);
+    for needle in [
+        "valid",
+        "k = EA/L",
+        "static stretch",
+        "hook load at rest",
+        "BHA mass",
+    ] {
+        assert!(text.contains(needle), "no {needle:?} in:\n{text}");
+    }
+    let doc = check_json(dir.path(), &[]);
+    assert!(doc["scenario"].is_object() && doc["derived"].is_object());
+    ok(dir.path(), &["run", "--out", "out"]);
+    let summary = json(&std::fs::read_to_string(dir.path().join("out/summary.json")).unwrap());
+    let (check, run) = (
+        num(&doc, "/derived/static_stretch_m"),
+        num(&summary, "/static_stretch_m"),
+    );
+    assert!((check - run).abs() <= 1e-9, "check {check} m, run {run} m");
+}
+
+#[test]
+fn set_overrides_the_default_and_a_given_file() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("case.toml"), EXAMPLE).unwrap();
+    let ppg_kg_m3 = 0.453_592_37 / 3.785_411_784e-3;
+    let base = check_json(dir.path(), &[]);
+    let heavy = check_json(dir.path(), &["--set", "mud.density=11 ppg"]);
+    let density = num(&heavy, "/scenario/mud/density_kg_m3");
+    assert!((density - 11.0 * ppg_kg_m3).abs() < 1e-9, "{density}");
+    let hook = "/derived/hook_load_at_rest_N";
+    assert!(num(&heavy, hook) < num(&base, hook));
+    assert_eq!(
+        check_json(dir.path(), &["case.toml", "--set", "mud.density=11 ppg"]),
+        heavy
+    );
+    assert_eq!(check_json(dir.path(), &["case.toml"]), base);
+}
+
+#[test]
+fn bad_input_is_one_line_naming_the_key_and_writes_nothing() {
+    let set = |s: &'static str| vec!["--set", s];
+    let file = |s: &'static str| vec![s];
+    let example_with = |from: &str, to: &str| {
+        assert!(EXAMPLE.contains(from));
+        Some(EXAMPLE.replacen(from, to, 1))
+    };
+    let depth = "depth = \"4500 m\"";
+    #[rustfmt::skip]
+    let cases: Vec<(Vec<&str>, Option<String>, &str, &str)> = vec![
+        (set("well.depth=abc"), None, "well.depth", "not a number"),
+        (set("mud.density=10 ppgg"), None, "mud.density", "unknown unit \"ppgg\" for a density"),
+        (set("well.depth=5 kg"), None, "well.depth", "\"kg\" is a unit of mass"),
+        (set("well.depth=true"), None, "well.depth", "expected a number (SI) or a string with a unit"),
+        (set("string.pipe_id=5 in"), None, "string.pipe_id", "must be smaller than pipe OD"),
+        (set("well.hole_diameter=4 in"), None, "well.hole_diameter", "must exceed the largest string OD"),
+        (set("string.bha[0].length=-10 m"), None, "string.bha[0].length", "must not be negative"),
+        (set("rig.topdrive_mass=-1 t"), None, "rig.topdrive_mass", "must not be negative"),
+        (set("mud.density=-1200"), None, "mud.density", "must be positive"),
+        (set("friction.static=1.5"), None, "friction.static", "must lie in [0, 1]"),
+        (set("rig.guide_kinetic_friction=-0.1"), None, "rig.guide_kinetic_friction", "must lie in [0, 1]"),
+        (set("friction.static=0.1"), None, "friction.static", "below the kinetic coefficient 0.25"),
+        (set("mud.yield_point=nan"), None, "mud.yield_point", "not finite"),
+        (set("well.depth=NaN m"), None, "well.depth", "not finite"),
+        (set("rig.lines_strung=ten"), None, "rig.lines_strung", "expected an integer"),
+        (set("mud.colour=3"), None, "mud.colour", "unknown key `colour`"),
+        (set("pump.rate=3"), None, "pump", "unknown key `pump`"),
+        (set("mud.density"), None, "--set", "not of the form key.path=value"),
+        (set("hoist.travel=60 m"), None, "hoist.travel", "run the block into the crown"),
+        (file("s.toml"), example_with(depth, "depht = 4500"), "well.depht", "unknown key `depht`"),
+        (file("s.toml"), example_with(depth, ""), "well.depth", "missing"),
+        (file("s.toml"), example_with("[mud]", "[mud]\ndensity = 1"), "s.toml", "duplicate key `density`"),
+        (file("s.toml"), Some("this is [not toml\n".into()), "s.toml", "not valid TOML at line 1, column 6"),
+        (file("nowhere.toml"), None, "nowhere.toml", "cannot read scenario"),
+    ];
+    for (input, scenario, key, reason) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        if let Some(text) = &scenario {
+            std::fs::write(dir.path().join("s.toml"), text).unwrap();
+        }
+        let before = listing(dir.path());
+        let mut messages = Vec::new();
+        for command in [&["run", "--out", "out"][..], &["check"]] {
+            let o = tripsim(dir.path(), &[command, &input].concat());
+            let stderr = String::from_utf8_lossy(&o.stderr).into_owned();
+            assert!(!o.status.success(), "{command:?} {input:?} succeeded");
+            assert!(o.stdout.is_empty(), "{input:?}: stdout {:?}", o.stdout);
+            let lines: Vec<&str> = stderr.lines().collect();
+            assert!(
+                lines.len() == 1 && lines[0].starts_with("error: "),
+                "{input:?}: not one error line:\n{stderr}"
+            );
+            assert!(
+                stderr.contains(&format!("{key}: ")) && stderr.contains(reason),
+                "{input:?}: expected {key:?} and {reason:?} in {stderr}"
+            );
+            assert!(
+                !stderr.contains("untagged") && !stderr.contains("Raw"),
+                "{stderr}"
+            );
+            messages.push(stderr);
+        }
+        assert_eq!(messages[0], messages[1], "run and check disagree");
+        assert_eq!(listing(dir.path()), before, "{input:?} left files behind");
+    }
+}
+
+#[test]
+fn help_works() {
+    let dir = tempfile::tempdir().unwrap();
+    for args in [&["--help"][..], &["run", "--help"], &["check", "--help"]] {
+        let text = ok(dir.path(), args);
+        assert!(text.contains("Usage"), "{text}");
+    }
+    assert!(ok(dir.path(), &["run", "--help"]).contains("--set"));
+}
