@@ -1,7 +1,7 @@
 //! Running a scenario: the event-driven integration of the two-mass model with stick-slip
 //! switching, sampled onto the output times.
 
-use crate::integration::{attempt, initial_step, step_factor, Dense, Tolerance};
+use crate::integration::{attempt, initial_step, step_factor, Tolerance};
 use crate::scenario::{Scenario, SolverSettings};
 use crate::two_mass::{Contact, Instant, State, TwoMass};
 use serde::Serialize;
@@ -164,10 +164,6 @@ fn crossed(g0: f64, g1: f64) -> bool {
     (g0 > 0.0 && g1 <= 0.0) || (g0 == 0.0 && g1 < 0.0)
 }
 
-struct Peaks {
-    s: Summary,
-}
-
 /// Run a model from the given options.
 pub fn simulate_model(
     model: &TwoMass,
@@ -238,34 +234,32 @@ pub fn simulate_model(
         v.reserve(reserve);
     }
     let static_hook = model.static_hook_load_n();
-    let mut peaks = Peaks {
-        s: Summary {
-            static_stretch_m: model.static_stretch_m(),
-            static_hook_load_n: static_hook,
-            peak_hook_load_n: f64::NEG_INFINITY,
-            peak_hook_load_time_s: 0.0,
-            min_hook_load_n: f64::INFINITY,
-            bha_breakaway_time_s: None,
-            top_breakaway_time_s: None,
-            max_swab_pressure_pa: 0.0,
-            max_surge_pressure_pa: 0.0,
-            peak_top_acceleration_m_s2: 0.0,
-            peak_bha_acceleration_m_s2: 0.0,
-            peak_top_speed_m_s: 0.0,
-            peak_bha_speed_m_s: 0.0,
-            peak_tension_top_n: f64::NEG_INFINITY,
-            peak_tension_bottom_n: f64::NEG_INFINITY,
-            min_tension_bottom_n: f64::INFINITY,
-            final_x_m: 0.0,
-            final_y_m: 0.0,
-            energy_input_j: 0.0,
-            energy_dissipated_j: 0.0,
-            energy_balance_error_j: 0.0,
-            bha_stick_slip_transitions: 0,
-            switching_events: 0,
-            steps_accepted: 0,
-            steps_rejected: 0,
-        },
+    let mut summary = Summary {
+        static_stretch_m: model.static_stretch_m(),
+        static_hook_load_n: static_hook,
+        peak_hook_load_n: f64::NEG_INFINITY,
+        peak_hook_load_time_s: 0.0,
+        min_hook_load_n: f64::INFINITY,
+        bha_breakaway_time_s: None,
+        top_breakaway_time_s: None,
+        max_swab_pressure_pa: 0.0,
+        max_surge_pressure_pa: 0.0,
+        peak_top_acceleration_m_s2: 0.0,
+        peak_bha_acceleration_m_s2: 0.0,
+        peak_top_speed_m_s: 0.0,
+        peak_bha_speed_m_s: 0.0,
+        peak_tension_top_n: f64::NEG_INFINITY,
+        peak_tension_bottom_n: f64::NEG_INFINITY,
+        min_tension_bottom_n: f64::INFINITY,
+        final_x_m: 0.0,
+        final_y_m: 0.0,
+        energy_input_j: 0.0,
+        energy_dissipated_j: 0.0,
+        energy_balance_error_j: 0.0,
+        bha_stick_slip_transitions: 0,
+        switching_events: 0,
+        steps_accepted: 0,
+        steps_rejected: 0,
     };
 
     let mut t = 0.0;
@@ -274,7 +268,7 @@ pub fn simulate_model(
     let mut last_progress = 0.0;
 
     // Derived quantities of one instant in one mode, for output and peaks.
-    let record = |peaks: &mut Peaks,
+    let record = |ps: &mut Summary,
                   trace: Option<&mut Trace>,
                   t: f64,
                   y: &[f64; N],
@@ -306,7 +300,6 @@ pub fn simulate_model(
         } else {
             model.swab.pressure_pa(s.vy)
         };
-        let ps = &mut peaks.s;
         if i.hook_n > ps.peak_hook_load_n {
             ps.peak_hook_load_n = i.hook_n;
             ps.peak_hook_load_time_s = t;
@@ -344,7 +337,7 @@ pub fn simulate_model(
     };
 
     record(
-        &mut peaks,
+        &mut summary,
         Some(&mut trace),
         0.0,
         &y,
@@ -402,7 +395,7 @@ pub fn simulate_model(
         let a = attempt(&mut f, t, &y, &k1, h_try, &tol);
         let finite = a.y1.iter().all(|v| v.is_finite());
         if !(a.error <= 1.0 && finite) {
-            peaks.s.steps_rejected += 1;
+            summary.steps_rejected += 1;
             h = h_try * if finite { step_factor(a.error) } else { 0.25 };
             if h < h_min_rel * t.abs().max(1.0) {
                 return Err(SimulationError::StepFailed {
@@ -416,7 +409,7 @@ pub fn simulate_model(
             }
             continue;
         }
-        peaks.s.steps_accepted += 1;
+        summary.steps_accepted += 1;
         let t1 = if hit_stop { t_stop } else { t + h_try };
         // Switching events within the step.
         let g0 = events_of(t, &y, top, bot, &bha);
@@ -425,7 +418,7 @@ pub fn simulate_model(
         for b in 0..2 {
             if let (Some(v0), Some(v1)) = (g0[b], g1[b]) {
                 if crossed(v0, v1) {
-                    let te = locate(&a.dense, t, t1, |tt| {
+                    let te = locate(t, t1, |tt| {
                         let yy = a.dense.at(tt);
                         events_of(tt, &yy, top, bot, &bha)[b].unwrap_or(1.0)
                     });
@@ -447,7 +440,7 @@ pub fn simulate_model(
             }
             let yo = if to >= t_new { y_new } else { a.dense.at(to) };
             record(
-                &mut peaks,
+                &mut summary,
                 Some(&mut trace),
                 to,
                 &yo,
@@ -458,16 +451,32 @@ pub fn simulate_model(
             );
             out_k += 1;
         }
-        record(&mut peaks, None, t_new, &y_new, top, bot, &bha, gel_broken);
+        record(
+            &mut summary,
+            None,
+            t_new,
+            &y_new,
+            top,
+            bot,
+            &bha,
+            gel_broken,
+        );
+        // A body that was at rest and now moves (a frictionless one has no start event).
+        if summary.top_breakaway_time_s.is_none() && y_new[2] != 0.0 {
+            summary.top_breakaway_time_s = Some(t);
+        }
+        if summary.bha_breakaway_time_s.is_none() && y_new[3] != 0.0 {
+            summary.bha_breakaway_time_s = Some(t);
+        }
         t = t_new;
         y = y_new;
         match event {
             Some((_, body)) => {
-                peaks.s.switching_events += 1;
-                if peaks.s.switching_events > max_events {
+                summary.switching_events += 1;
+                if summary.switching_events > max_events {
                     return Err(SimulationError::TooManyEvents {
                         t_s: t,
-                        events: peaks.s.switching_events,
+                        events: summary.switching_events,
                     });
                 }
                 // A velocity reached zero: it is zero.
@@ -479,15 +488,15 @@ pub fn simulate_model(
                 let (nt, nb) = model
                     .consistent_modes(t, &s, &bha)
                     .ok_or(SimulationError::NoConsistentContact { t_s: t })?;
-                if top.is_stuck() && !nt.is_stuck() && peaks.s.top_breakaway_time_s.is_none() {
-                    peaks.s.top_breakaway_time_s = Some(t);
+                if top.is_stuck() && !nt.is_stuck() && summary.top_breakaway_time_s.is_none() {
+                    summary.top_breakaway_time_s = Some(t);
                 }
                 if bot.is_stuck() != nb.is_stuck() {
-                    peaks.s.bha_stick_slip_transitions += 1;
+                    summary.bha_stick_slip_transitions += 1;
                 }
                 if bot.is_stuck() && !nb.is_stuck() {
-                    if peaks.s.bha_breakaway_time_s.is_none() {
-                        peaks.s.bha_breakaway_time_s = Some(t);
+                    if summary.bha_breakaway_time_s.is_none() {
+                        summary.bha_breakaway_time_s = Some(t);
                     }
                     if !gel_broken {
                         gel_broken = true;
@@ -513,7 +522,7 @@ pub fn simulate_model(
     // Any output time left at the very end (rounding).
     while out_k <= n_out {
         record(
-            &mut peaks,
+            &mut summary,
             Some(&mut trace),
             out_k as f64 * dt_out,
             &y,
@@ -526,29 +535,19 @@ pub fn simulate_model(
     }
     progress(1.0);
     let s_end = state_of(&y);
-    let mut summary = peaks.s;
     summary.final_x_m = s_end.x;
     summary.final_y_m = s_end.y;
     summary.energy_input_j = y[4];
     summary.energy_dissipated_j = y[5];
     let e_end = model.kinetic_energy(&s_end) + model.potential_energy(&s_end);
     summary.energy_balance_error_j = (e_end - e0) - (y[4] - y[5]);
-    if s0 != State::default() && summary.top_breakaway_time_s.is_none() && !trace.top_stuck[0] {
-        summary.top_breakaway_time_s = Some(0.0);
-    }
-    if summary.bha_breakaway_time_s.is_none() && !trace.bha_stuck[0] {
-        summary.bha_breakaway_time_s = Some(0.0);
-    }
-    if summary.top_breakaway_time_s.is_none() && !trace.top_stuck[0] {
-        summary.top_breakaway_time_s = Some(0.0);
-    }
     Ok(Simulation { trace, summary })
 }
 
 /// First time in (t0, t1] where `g` turns non-positive, by bisection on the dense output:
 /// returns the right end of a bracket no wider than ~1e-13 relative, where the switching
 /// condition already holds.
-fn locate<const M: usize>(_d: &Dense<M>, t0: f64, t1: f64, mut g: impl FnMut(f64) -> f64) -> f64 {
+fn locate(t0: f64, t1: f64, mut g: impl FnMut(f64) -> f64) -> f64 {
     let (mut lo, mut hi) = (t0, t1);
     for _ in 0..200 {
         if hi - lo <= 1e-13 * hi.abs().max(1.0) {
