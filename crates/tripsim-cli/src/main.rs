@@ -100,6 +100,15 @@ fn check(input: &Input, json: bool) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&doc)?);
     } else {
         println!("scenario {name}: valid");
+        println!("validated scenario, SI units (key suffixes name the unit)");
+        let si = toml::to_string_pretty(&scenario).context("cannot print the scenario")?;
+        for line in si.lines() {
+            if line.is_empty() {
+                println!();
+            } else {
+                println!("  {line}");
+            }
+        }
         print!("{}", report::model_table(&scenario, &derived));
     }
     Ok(())

@@ -279,3 +279,25 @@ fn help_works() {
     }
     assert!(ok(dir.path(), &["run", "--help"]).contains("--set"));
 }
+
+#[test]
+fn every_example_scenario_runs() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&examples).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let dir = tempfile::tempdir().unwrap();
+            let p = path.to_str().unwrap();
+            ok(dir.path(), &["run", p, "--out", "out"]);
+            let summary =
+                json(&std::fs::read_to_string(dir.path().join("out/summary.json")).unwrap());
+            assert!(
+                num(&summary, "/bha_breakaway_time_s") > 0.0,
+                "{p}: the BHA should break free"
+            );
+            count += 1;
+        }
+    }
+    assert!(count >= 2, "examples found: {count}");
+}

@@ -181,7 +181,10 @@ pub struct RawHoist {
 #[serde(deny_unknown_fields)]
 pub struct RawSolver {
     pub duration: Quantity,
-    pub output_interval: Quantity,
+    /// Time between output rows; excludes `output_rate`.
+    pub output_interval: Option<Quantity>,
+    /// Output rows per second; excludes `output_interval`.
+    pub output_rate: Option<Quantity>,
     pub tolerance: f64,
 }
 

@@ -692,15 +692,32 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
         si("solver.duration", &sv.duration, Dimension::Time)?,
         "duration",
     )?;
-    let output_interval_s = positive(
-        "solver.output_interval",
-        si(
+    let output_interval_s = match (&sv.output_interval, &sv.output_rate) {
+        (Some(_), Some(_)) => {
+            return Err(ScenarioError::new(
+                "solver.output_rate",
+                "give either solver.output_interval or solver.output_rate, not both",
+            ))
+        }
+        (Some(q), None) => positive(
             "solver.output_interval",
-            &sv.output_interval,
-            Dimension::Time,
+            si("solver.output_interval", q, Dimension::Time)?,
+            "output interval",
         )?,
-        "output interval",
-    )?;
+        (None, Some(q)) => {
+            1.0 / positive(
+                "solver.output_rate",
+                si("solver.output_rate", q, Dimension::Frequency)?,
+                "output rate",
+            )?
+        }
+        (None, None) => {
+            return Err(ScenarioError::new(
+                "solver.output_interval",
+                "missing: give solver.output_interval (e.g. \"0.01 s\") or solver.output_rate (e.g. \"100 Hz\")",
+            ))
+        }
+    };
     if duration_s / output_interval_s > 5.0e6 {
         return Err(ScenarioError::new(
             "solver.output_interval",
