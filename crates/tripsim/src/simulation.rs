@@ -1,6 +1,7 @@
 //! Running a scenario: the event-driven integration of the two-mass model with stick-slip
 //! switching, sampled onto the output times.
 
+use crate::friction::CoulombContact;
 use crate::integration::{attempt, initial_step, step_factor, Tolerance};
 use crate::scenario::{Scenario, SolverSettings};
 use crate::two_mass::{Contact, Instant, State, TwoMass};
@@ -160,6 +161,16 @@ fn event_value(c: Contact, v: f64, r: f64, limit: f64) -> Option<f64> {
     }
 }
 
+/// The contact state of the whole system.
+#[derive(Clone, Copy, Debug)]
+struct Mode {
+    top: Contact,
+    bottom: Contact,
+    /// The BHA contact for the gel's current state.
+    bha: CoulombContact,
+    gel_broken: bool,
+}
+
 fn crossed(g0: f64, g1: f64) -> bool {
     (g0 > 0.0 && g1 <= 0.0) || (g0 == 0.0 && g1 < 0.0)
 }
@@ -204,12 +215,17 @@ pub fn simulate_model(
     breakpoints.sort_by(f64::total_cmp);
     let mut next_bp = 0usize;
 
-    let mut gel_broken = options.gel_broken;
-    let mut bha = model.bha_contact(gel_broken);
     let s0 = options.initial;
-    let (mut top, mut bot) = model
+    let bha = model.bha_contact(options.gel_broken);
+    let (top, bottom) = model
         .consistent_modes(0.0, &s0, &bha)
         .ok_or(SimulationError::NoConsistentContact { t_s: 0.0 })?;
+    let mut mode = Mode {
+        top,
+        bottom,
+        bha,
+        gel_broken: options.gel_broken,
+    };
     let e0 = model.kinetic_energy(&s0) + model.potential_energy(&s0);
 
     let mut trace = Trace::default();
@@ -268,90 +284,77 @@ pub fn simulate_model(
     let mut last_progress = 0.0;
 
     // Derived quantities of one instant in one mode, for output and peaks.
-    let record = |ps: &mut Summary,
-                  trace: Option<&mut Trace>,
-                  t: f64,
-                  y: &[f64; N],
-                  top: Contact,
-                  bot: Contact,
-                  bha: &crate::friction::CoulombContact,
-                  gel_broken: bool| {
-        let s = state_of(y);
-        let i: Instant = model.evaluate(t, &s, top, bot, bha);
-        let tension_top = i.hook_n - model.top_weight_n + i.rx - model.top_mass_kg * i.ax;
-        let tension_bottom = model.bha_mass_kg * i.ay + model.bha_weight_n - i.ry - i.mud_viscous_n;
-        // Split the BHA contact force into wall friction and mud resistance.
-        let (wall, mud) = match bot {
-            Contact::Sliding(d) => (
-                model.wall.sliding_force(d),
-                -model.swab.yield_force_n() * d + i.mud_viscous_n,
-            ),
-            _ => {
-                let share = if bha.static_limit_n > 0.0 {
-                    model.wall.static_limit_n / bha.static_limit_n
-                } else {
-                    0.0
-                };
-                (i.ry * share, i.ry * (1.0 - share) + i.mud_viscous_n)
+    let record =
+        |ps: &mut Summary, trace: Option<&mut Trace>, t: f64, y: &[f64; N], mode: &Mode| {
+            let s = state_of(y);
+            let i: Instant = model.evaluate(t, &s, mode.top, mode.bottom, &mode.bha);
+            let bha = &mode.bha;
+            let tension_top = i.hook_n - model.top_weight_n + i.rx - model.top_mass_kg * i.ax;
+            let tension_bottom =
+                model.bha_mass_kg * i.ay + model.bha_weight_n - i.ry - i.mud_viscous_n;
+            // Split the BHA contact force into wall friction and mud resistance.
+            let (wall, mud) = match mode.bottom {
+                Contact::Sliding(d) => (
+                    model.wall.sliding_force(d),
+                    -model.swab.yield_force_n() * d + i.mud_viscous_n,
+                ),
+                _ => {
+                    let share = if bha.static_limit_n > 0.0 {
+                        model.wall.static_limit_n / bha.static_limit_n
+                    } else {
+                        0.0
+                    };
+                    (i.ry * share, i.ry * (1.0 - share) + i.mud_viscous_n)
+                }
+            };
+            let p = if mode.bottom.is_stuck() {
+                0.0
+            } else {
+                model.swab.pressure_pa(s.vy)
+            };
+            if i.hook_n > ps.peak_hook_load_n {
+                ps.peak_hook_load_n = i.hook_n;
+                ps.peak_hook_load_time_s = t;
+            }
+            ps.min_hook_load_n = ps.min_hook_load_n.min(i.hook_n);
+            ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-p);
+            ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p);
+            ps.peak_top_acceleration_m_s2 = ps.peak_top_acceleration_m_s2.max(i.ax.abs());
+            ps.peak_bha_acceleration_m_s2 = ps.peak_bha_acceleration_m_s2.max(i.ay.abs());
+            ps.peak_top_speed_m_s = ps.peak_top_speed_m_s.max(s.vx.abs());
+            ps.peak_bha_speed_m_s = ps.peak_bha_speed_m_s.max(s.vy.abs());
+            ps.peak_tension_top_n = ps.peak_tension_top_n.max(tension_top);
+            ps.peak_tension_bottom_n = ps.peak_tension_bottom_n.max(tension_bottom);
+            ps.min_tension_bottom_n = ps.min_tension_bottom_n.min(tension_bottom);
+            if let Some(tr) = trace {
+                tr.t_s.push(t);
+                tr.x_m.push(s.x);
+                tr.y_m.push(s.y);
+                tr.vx_m_s.push(s.vx);
+                tr.vy_m_s.push(s.vy);
+                tr.ax_m_s2.push(i.ax);
+                tr.ay_m_s2.push(i.ay);
+                tr.hook_load_n.push(i.hook_n);
+                tr.tension_top_n.push(tension_top);
+                tr.tension_bottom_n.push(tension_bottom);
+                tr.guide_friction_n.push(i.rx);
+                tr.bha_friction_n.push(wall);
+                tr.mud_force_n.push(mud);
+                tr.swab_pressure_pa.push(p);
+                tr.block_command_m.push(model.hoist.command_m(t));
+                tr.top_stuck.push(mode.top.is_stuck());
+                tr.bha_stuck.push(mode.bottom.is_stuck());
+                tr.gel_broken.push(mode.gel_broken);
             }
         };
-        let p = if bot.is_stuck() {
-            0.0
-        } else {
-            model.swab.pressure_pa(s.vy)
-        };
-        if i.hook_n > ps.peak_hook_load_n {
-            ps.peak_hook_load_n = i.hook_n;
-            ps.peak_hook_load_time_s = t;
-        }
-        ps.min_hook_load_n = ps.min_hook_load_n.min(i.hook_n);
-        ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-p);
-        ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p);
-        ps.peak_top_acceleration_m_s2 = ps.peak_top_acceleration_m_s2.max(i.ax.abs());
-        ps.peak_bha_acceleration_m_s2 = ps.peak_bha_acceleration_m_s2.max(i.ay.abs());
-        ps.peak_top_speed_m_s = ps.peak_top_speed_m_s.max(s.vx.abs());
-        ps.peak_bha_speed_m_s = ps.peak_bha_speed_m_s.max(s.vy.abs());
-        ps.peak_tension_top_n = ps.peak_tension_top_n.max(tension_top);
-        ps.peak_tension_bottom_n = ps.peak_tension_bottom_n.max(tension_bottom);
-        ps.min_tension_bottom_n = ps.min_tension_bottom_n.min(tension_bottom);
-        if let Some(tr) = trace {
-            tr.t_s.push(t);
-            tr.x_m.push(s.x);
-            tr.y_m.push(s.y);
-            tr.vx_m_s.push(s.vx);
-            tr.vy_m_s.push(s.vy);
-            tr.ax_m_s2.push(i.ax);
-            tr.ay_m_s2.push(i.ay);
-            tr.hook_load_n.push(i.hook_n);
-            tr.tension_top_n.push(tension_top);
-            tr.tension_bottom_n.push(tension_bottom);
-            tr.guide_friction_n.push(i.rx);
-            tr.bha_friction_n.push(wall);
-            tr.mud_force_n.push(mud);
-            tr.swab_pressure_pa.push(p);
-            tr.block_command_m.push(model.hoist.command_m(t));
-            tr.top_stuck.push(top.is_stuck());
-            tr.bha_stuck.push(bot.is_stuck());
-            tr.gel_broken.push(gel_broken);
-        }
-    };
 
-    record(
-        &mut summary,
-        Some(&mut trace),
-        0.0,
-        &y,
-        top,
-        bot,
-        &bha,
-        gel_broken,
-    );
+    record(&mut summary, Some(&mut trace), 0.0, &y, &mode);
     out_k += 1;
 
-    let rhs_for = |top: Contact, bot: Contact, bha: crate::friction::CoulombContact| {
+    let rhs_for = |mode: Mode| {
         move |t: f64, y: &[f64; N], dy: &mut [f64; N]| {
             let s = state_of(y);
-            let i = model.evaluate(t, &s, top, bot, &bha);
+            let i = model.evaluate(t, &s, mode.top, mode.bottom, &mode.bha);
             dy[0] = s.vx;
             dy[1] = s.vy;
             dy[2] = i.ax;
@@ -363,21 +366,16 @@ pub fn simulate_model(
                 - i.ry * s.vy;
         }
     };
-    let events_of = |t: f64,
-                     y: &[f64; N],
-                     top: Contact,
-                     bot: Contact,
-                     bha: &crate::friction::CoulombContact|
-     -> [Option<f64>; 2] {
+    let events_of = |t: f64, y: &[f64; N], mode: &Mode| -> [Option<f64>; 2] {
         let s = state_of(y);
-        let i = model.evaluate(t, &s, top, bot, bha);
+        let i = model.evaluate(t, &s, mode.top, mode.bottom, &mode.bha);
         [
-            event_value(top, s.vx, i.rx, model.guide.static_limit_n),
-            event_value(bot, s.vy, i.ry, bha.static_limit_n),
+            event_value(mode.top, s.vx, i.rx, model.guide.static_limit_n),
+            event_value(mode.bottom, s.vy, i.ry, mode.bha.static_limit_n),
         ]
     };
 
-    let mut f = rhs_for(top, bot, bha);
+    let mut f = rhs_for(mode);
     let mut k1 = [0.0; N];
     f(t, &y, &mut k1);
     let mut h = initial_step(&y, &k1, &tol, h_max);
@@ -390,8 +388,9 @@ pub fn simulate_model(
         }
         let t_stop = breakpoints.get(next_bp).copied().unwrap_or(t_end);
         let to_stop = t_stop - t;
-        let hit_stop = h >= to_stop * (1.0 - 1e-12);
-        let h_try = if hit_stop { to_stop } else { h.min(h_max) };
+        let h_next = h.min(h_max);
+        let hit_stop = h_next >= to_stop * (1.0 - 1e-12);
+        let h_try = if hit_stop { to_stop } else { h_next };
         let a = attempt(&mut f, t, &y, &k1, h_try, &tol);
         let finite = a.y1.iter().all(|v| v.is_finite());
         if !(a.error <= 1.0 && finite) {
@@ -412,15 +411,15 @@ pub fn simulate_model(
         summary.steps_accepted += 1;
         let t1 = if hit_stop { t_stop } else { t + h_try };
         // Switching events within the step.
-        let g0 = events_of(t, &y, top, bot, &bha);
-        let g1 = events_of(t1, &a.y1, top, bot, &bha);
+        let g0 = events_of(t, &y, &mode);
+        let g1 = events_of(t1, &a.y1, &mode);
         let mut event: Option<(f64, usize)> = None;
         for b in 0..2 {
             if let (Some(v0), Some(v1)) = (g0[b], g1[b]) {
                 if crossed(v0, v1) {
                     let te = locate(t, t1, |tt| {
                         let yy = a.dense.at(tt);
-                        events_of(tt, &yy, top, bot, &bha)[b].unwrap_or(1.0)
+                        events_of(tt, &yy, &mode)[b].unwrap_or(1.0)
                     });
                     if event.is_none_or(|(tb, _)| te < tb) {
                         event = Some((te, b));
@@ -439,28 +438,10 @@ pub fn simulate_model(
                 break;
             }
             let yo = if to >= t_new { y_new } else { a.dense.at(to) };
-            record(
-                &mut summary,
-                Some(&mut trace),
-                to,
-                &yo,
-                top,
-                bot,
-                &bha,
-                gel_broken,
-            );
+            record(&mut summary, Some(&mut trace), to, &yo, &mode);
             out_k += 1;
         }
-        record(
-            &mut summary,
-            None,
-            t_new,
-            &y_new,
-            top,
-            bot,
-            &bha,
-            gel_broken,
-        );
+        record(&mut summary, None, t_new, &y_new, &mode);
         // A body that was at rest and now moves (a frictionless one has no start event).
         if summary.top_breakaway_time_s.is_none() && y_new[2] != 0.0 {
             summary.top_breakaway_time_s = Some(t);
@@ -480,32 +461,34 @@ pub fn simulate_model(
                     });
                 }
                 // A velocity reached zero: it is zero.
-                let mode = if body == 0 { top } else { bot };
-                if matches!(mode, Contact::Sliding(_)) {
+                let fired = if body == 0 { mode.top } else { mode.bottom };
+                if matches!(fired, Contact::Sliding(_)) {
                     y[2 + body] = 0.0;
                 }
                 let s = state_of(&y);
-                let (nt, nb) = model
-                    .consistent_modes(t, &s, &bha)
+                let (top, bottom) = model
+                    .consistent_modes(t, &s, &mode.bha)
                     .ok_or(SimulationError::NoConsistentContact { t_s: t })?;
-                if top.is_stuck() && !nt.is_stuck() && summary.top_breakaway_time_s.is_none() {
+                if mode.top.is_stuck() && !top.is_stuck() && summary.top_breakaway_time_s.is_none()
+                {
                     summary.top_breakaway_time_s = Some(t);
                 }
-                if bot.is_stuck() != nb.is_stuck() {
+                if mode.bottom.is_stuck() != bottom.is_stuck() {
                     summary.bha_stick_slip_transitions += 1;
                 }
-                if bot.is_stuck() && !nb.is_stuck() {
+                if mode.bottom.is_stuck() && !bottom.is_stuck() {
                     if summary.bha_breakaway_time_s.is_none() {
                         summary.bha_breakaway_time_s = Some(t);
                     }
-                    if !gel_broken {
-                        gel_broken = true;
-                        bha = model.bha_contact(true);
+                    // The gel breaks once, for the rest of the run.
+                    if !mode.gel_broken {
+                        mode.gel_broken = true;
+                        mode.bha = model.bha_contact(true);
                     }
                 }
-                top = nt;
-                bot = nb;
-                f = rhs_for(top, bot, bha);
+                mode.top = top;
+                mode.bottom = bottom;
+                f = rhs_for(mode);
                 f(t, &y, &mut k1);
                 h = h_try.min(h_max);
             }
@@ -526,10 +509,7 @@ pub fn simulate_model(
             Some(&mut trace),
             out_k as f64 * dt_out,
             &y,
-            top,
-            bot,
-            &bha,
-            gel_broken,
+            &mode,
         );
         out_k += 1;
     }
