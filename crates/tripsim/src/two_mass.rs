@@ -472,3 +472,56 @@ impl TwoMass {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model() -> TwoMass {
+        let text = include_str!("../../../examples/paper-4500m.toml");
+        TwoMass::new(&Scenario::from_toml_str(text).unwrap())
+    }
+
+    /// With the BHA stuck, its holding force includes the coupling (M/6) x'' of the
+    /// accelerating platform; with both stuck it is minus the other forces.
+    #[test]
+    fn holding_forces_account_for_the_coupled_mass() {
+        let m = model();
+        let (m11, m12, _) = m.mass_matrix();
+        let bha = m.bha_contact(false);
+        let s = State {
+            x: 0.2,
+            y: 0.0,
+            vx: 0.1,
+            vy: 0.0,
+        };
+        let t = 3.0;
+        let i = m.evaluate(t, &s, Contact::Sliding(1.0), Contact::Stuck, &bha);
+        let spring = m.stiffness_n_m * 0.2 + m.damping_n_s_m * 0.1;
+        let qx = m.hoist.force(t, s.x, s.vx) - m.static_hook_load_n() - spring;
+        assert!((i.ax - (qx - m.guide.kinetic_n) / m11).abs() < 1e-12);
+        assert!((i.ry - (m12 * i.ax - spring)).abs() < 1e-9);
+        let both = m.evaluate(t, &s, Contact::Stuck, Contact::Stuck, &bha);
+        assert_eq!((both.ax, both.ay), (0.0, 0.0));
+        assert!((both.rx + qx).abs() < 1e-9 && (both.ry + spring).abs() < 1e-9);
+    }
+
+    /// At rest under the static hook load both bodies stick; pulled hard enough at the
+    /// platform only, the platform slides while the BHA holds.
+    #[test]
+    fn consistent_modes_prefer_sticking() {
+        let m = model();
+        let bha = m.bha_contact(false);
+        let rest = State::default();
+        assert_eq!(
+            m.consistent_modes(0.0, &rest, &bha),
+            Some((Contact::Stuck, Contact::Stuck))
+        );
+        // 0.3 s into the command the line has reeled in 8 mm: the platform is pulled up
+        // by ~84 kN more than its load, the BHA's contact holds the coupling (M/6) x''.
+        let t = 1.3;
+        let (top, bottom) = m.consistent_modes(t, &rest, &bha).unwrap();
+        assert_eq!(top, Contact::Sliding(1.0));
+        assert_eq!(bottom, Contact::Stuck);
+    }
+}

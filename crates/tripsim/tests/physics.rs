@@ -435,3 +435,30 @@ fn running_in_surges_and_pulling_out_swabs() {
     );
     assert!(inn.summary.min_hook_load_n < inn.summary.static_hook_load_n);
 }
+
+#[test]
+fn numerical_trouble_is_an_error_not_output() {
+    // A model the validator would refuse, built directly: NaN stiffness.
+    let mut s = paper();
+    s.string.youngs_modulus_pa = f64::NAN;
+    let r = simulate_model(
+        &TwoMass::new(&s),
+        &s.solver,
+        RunOptions::default(),
+        &mut |_| {},
+    );
+    assert!(r.is_err(), "a NaN model must fail, not produce a trace");
+    // A hook force that goes to infinity.
+    let mut s = paper();
+    s.hoist = HoistInput::Force {
+        table: vec![(0.0, 1.6e6), (1.0, f64::MAX)],
+    };
+    let r = simulate_model(
+        &TwoMass::new(&s),
+        &s.solver,
+        RunOptions::default(),
+        &mut |_| {},
+    );
+    let e = r.expect_err("an overflowing force must fail");
+    assert!(e.to_string().contains("t = "), "{e}");
+}
