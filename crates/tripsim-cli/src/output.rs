@@ -201,6 +201,9 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
         .summary
         .bha_breakaway_time_s
         .map(|t| (t, "BHA breakaway"));
+    // Forces are plotted in kN, a drilling engineer's unit for loads.
+    let kn = |v: &[f64]| v.iter().map(|f| f / 1e3).collect::<Vec<f64>>();
+    let (top_kn, bottom_kn) = (kn(&tr.tension_top_n), kn(&tr.tension_bottom_n));
     let figures = [
         Figure {
             file_stem: "displacement",
@@ -238,10 +241,10 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
         Figure {
             file_stem: "tension",
             title: "Effective tension of the drill pipe at top and bottom",
-            y_label: "tension [N]",
+            y_label: "tension [kN]",
             time_s: &tr.t_s,
-            top: &tr.tension_top_n,
-            bottom: &tr.tension_bottom_n,
+            top: &top_kn,
+            bottom: &bottom_kn,
             top_label: "top of the pipe (below the topdrive)",
             bottom_label: "bottom of the pipe (on the BHA)",
             marker,
