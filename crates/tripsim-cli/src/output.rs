@@ -132,8 +132,7 @@ fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
             tr.swab_pressure_pa[i],
             tr.block_command_m[i],
         ];
-        // Adding 0.0 turns -0 into 0.
-        let mut rec: Vec<String> = nums.iter().map(|v| format!("{}", v + 0.0)).collect();
+        let mut rec: Vec<String> = nums.iter().map(|&v| number(v)).collect();
         rec.push(flag(tr.top_stuck[i]).into());
         rec.push(flag(tr.bha_stuck[i]).into());
         rec.push(flag(tr.gel_broken[i]).into());
@@ -141,6 +140,18 @@ fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
     }
     w.flush()?;
     Ok(())
+}
+
+/// Shortest text that reads back to the same f64; exponent form for very small or very
+/// large magnitudes (Rust's plain form would spell out every leading zero).
+fn number(v: f64) -> String {
+    let v = v + 0.0; // -0 -> 0
+    let a = v.abs();
+    if a != 0.0 && !(1e-5..1e15).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 /// Spell SI unit suffixes as the units are written: `_n` -> `_N`, `_pa` -> `_Pa`, ...
@@ -259,6 +270,25 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_round_trip_and_stay_short() {
+        for v in [
+            0.0,
+            -0.0,
+            1.5,
+            -2.75e-8,
+            1644663.525869586,
+            3e20,
+            f64::MIN_POSITIVE,
+        ] {
+            let t = number(v);
+            assert_eq!(t.parse::<f64>().unwrap(), v, "{t}");
+            assert!(t.len() < 26, "{t}");
+        }
+        assert_eq!(number(-0.0), "0");
+        assert_eq!(number(2.5e-8), "2.5e-8");
+    }
 
     #[test]
     fn unit_suffixes() {
