@@ -128,7 +128,8 @@ mod tests {
 
     #[test]
     fn paper_pipe_is_20_lb_per_ft() {
-        // physics.md section 1: 4 1/2 in x 0.0925 m pipe: steel area 3.541e-3 m2, 27.8 kg/m.
+        // 4 1/2 in 20.00 lb/ft drill pipe (API RP 7G): ID 3.640 in, plain-end weight
+        // 18.69 lb/ft: steel area 3.541e-3 m2, 27.8 kg/m.
         let a = ring_area(0.1143, 0.0925);
         assert!((a - 3.541e-3).abs() < 0.001e-3, "{a}");
         let m = plain_mass_per_length(0.1143, 0.0925, 7850.0);

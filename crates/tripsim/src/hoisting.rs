@@ -2,7 +2,7 @@
 //!
 //! On a real rig the driller commands a block speed; the drawworks reels in line and the
 //! hook force follows from the stretch of the drilling line strung between crown and
-//! travelling block (physics.md section 6).
+//! travelling block.
 
 use crate::scenario::DrillingLine;
 
@@ -260,7 +260,7 @@ mod tests {
     #[test]
     fn block_efficiency_matches_published_values() {
         // API RP 9B block efficiencies (K = 1.04): 8 lines 0.842, 10 lines 0.811,
-        // 12 lines 0.782 (physics.md section 6 quotes 0.841, 0.81, 0.77).
+        // 12 lines 0.782.
         let e = 1.0 / 1.04;
         assert!((block_efficiency(e, 8) - 0.842).abs() < 1e-3);
         assert!((block_efficiency(e, 10) - 0.811).abs() < 1e-3);
@@ -281,7 +281,7 @@ mod tests {
         let dx = 1e-6;
         let k_fd = (d.force(-dx, 0.0, 0.0, 0.0) - d.force(dx, 0.0, 0.0, 0.0)) / (2.0 * dx);
         assert!((k_fd / d.stiffness(0.0) - 1.0).abs() < 1e-6);
-        // physics.md: n = 10, 1 3/8 in line: k_h ~ 1e7 N/m.
+        // Typical: 10 lines of 1 3/8 in 6x19 IWRC give k_h ~ 1e7 N/m at the hook.
         let k = line_stiffness(10, d.rope_ea_n, d.length0_m);
         assert!(k > 0.6e7 && k < 1.5e7, "{k}");
         // The force is the derivative of the stored energy.

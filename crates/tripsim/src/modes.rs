@@ -24,7 +24,7 @@ pub fn two_dof_frequencies(m: [[f64; 2]; 2], k: [[f64; 2]; 2]) -> [f64; 2] {
 }
 
 /// Root in (0, pi/2) of x tan x = a (a > 0): the first axial mode of a bar fixed at the top
-/// with a tip mass at the bottom, beta L tan(beta L) = m_bar / M_tip (physics.md section 3).
+/// with a tip mass at the bottom, beta L tan(beta L) = m_bar / M_tip (e.g. Rao, Vibration of Continuous Systems, ch. 9).
 pub fn tip_mass_root(a: f64) -> f64 {
     // f(x) = x sin x - a cos x is increasing on (0, pi/2), f(0) = -a < 0, f(pi/2) = pi/2.
     let (mut lo, mut hi) = (0.0f64, std::f64::consts::FRAC_PI_2);
@@ -65,7 +65,8 @@ mod tests {
 
     #[test]
     fn tip_mass_roots_match_tabulated_values() {
-        // physics.md section 3.
+        // Tabulated roots of x tan x = a (Abramowitz & Stegun, Handbook of Mathematical
+        // Functions, ch. 4).
         for (a, x) in [
             (0.1, 0.3111),
             (0.5, 0.6533),

@@ -19,7 +19,7 @@ pub trait AnnularRheology: Send + Sync + std::fmt::Debug {
 
 /// Bingham-plastic mud in the slot approximation of the annulus.
 ///
-/// dp/dL = 48 mu_p v_e / dD^2 + 6 tau_y / dD (physics.md section 4; field form
+/// dp/dL = 48 mu_p v_e / dD^2 + 6 tau_y / dD (slot approximation of the annulus; field form
 /// PV v / (1000 dD^2) + YP / (200 dD) psi/ft with v in ft/s and dD in in, API RP 13D).
 /// The slot of width h = dD/2 gives 12 mu v / h^2 for the Newtonian part and the linearised
 /// Buckingham term 3 tau_y / h for the yield stress.

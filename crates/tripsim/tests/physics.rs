@@ -91,7 +91,7 @@ fn rest_stays_at_rest_and_stretch_is_eq_9() {
 
 #[test]
 fn published_4500m_case_stiffness_stretch_and_frequencies() {
-    // physics.md section 8: plain 20 lb/ft pipe over 4500 m, m_AA = 20 t, m_EE = 30 t,
+    // Reference hand calculation: plain 20 lb/ft pipe over 4500 m, m_AA = 20 t, m_EE = 30 t,
     // E = 207 GPa: k = 1.63e5 N/m, f ~ 4.2 m; top fixed: exact 0.2465 Hz, two-mass
     // 0.2586 Hz, c/4L = 0.285 Hz.
     let mut s = paper();
