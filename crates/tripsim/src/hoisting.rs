@@ -231,6 +231,15 @@ impl Hoist {
         }
     }
 
+    /// Stiffness of the drilling line at the hook as it holds the string at rest (zero
+    /// under a prescribed force, which does not resist motion).
+    pub fn stiffness_at_rest(&self) -> f64 {
+        match self {
+            Hoist::Line { drive, .. } => drive.stiffness(0.0),
+            Hoist::Force(_) => 0.0,
+        }
+    }
+
     /// Times where the input has a corner; the integrator steps onto them.
     pub fn breakpoints(&self) -> Vec<f64> {
         match self {

@@ -143,11 +143,7 @@ impl TwoMass {
             }),
         };
         // The elastic mode: lowest non-zero frequency of the undamped linearised model.
-        let kh = match &hoist {
-            Hoist::Line { drive, .. } => drive.stiffness(0.0),
-            Hoist::Force(_) => 0.0,
-        };
-        let w = two_dof_frequencies([[m1, m12], [m12, m2]], [[k + kh, -k], [-k, k]]);
+        let w = linear_frequencies([m1, m12, m2], k, hoist.stiffness_at_rest());
         let omega_ref = if w[0] > 1e-9 * w[1] { w[0] } else { w[1] };
         let structural =
             damping::equivalent_viscous_coefficient(s.damping.loss_factor, k, omega_ref);
@@ -346,13 +342,18 @@ impl TwoMass {
     /// holds the string at rest (line spring at the top, or free top under a force).
     pub fn natural_frequencies(&self) -> [f64; 2] {
         let (m11, m12, m22) = self.mass_matrix();
-        let k = self.stiffness_n_m;
-        let kh = match &self.hoist {
-            Hoist::Line { drive, .. } => drive.stiffness(0.0),
-            Hoist::Force(_) => 0.0,
-        };
-        two_dof_frequencies([[m11, m12], [m12, m22]], [[k + kh, -k], [-k, k]])
+        linear_frequencies(
+            [m11, m12, m22],
+            self.stiffness_n_m,
+            self.hoist.stiffness_at_rest(),
+        )
     }
+}
+
+/// Natural frequencies (rad/s) of the two-mass model with mass entries (m11, m12, m22),
+/// string stiffness k and a spring k_h from the platform to the derrick.
+fn linear_frequencies(m: [f64; 3], k: f64, k_hook: f64) -> [f64; 2] {
+    two_dof_frequencies([[m[0], m[1]], [m[1], m[2]]], [[k + k_hook, -k], [-k, k]])
 }
 
 /// The model a scenario becomes, with its derived quantities (what `tripsim check` prints).
@@ -454,7 +455,7 @@ impl TwoMass {
             ),
             fixed_top_two_mass_frequency_hz: (self.stiffness_n_m / m22).sqrt() / two_pi,
             line_stiffness_n_m: match &self.hoist {
-                Hoist::Line { drive, .. } => Some(drive.stiffness(0.0)),
+                Hoist::Line { .. } => Some(self.hoist.stiffness_at_rest()),
                 Hoist::Force(_) => None,
             },
             block_efficiency: eff,
