@@ -4,7 +4,7 @@
 //! replaces the target in one rename: a failed run leaves no half-written files (and no
 //! temporary directories), and the previous results stay until new ones are complete.
 
-use crate::plot::{write_figure, Figure};
+use crate::plot::{write_figure, Figure, TIME_AXIS};
 use anyhow::{Context, Result};
 use std::path::Path;
 use tripsim::scenario::Scenario;
@@ -220,6 +220,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             file_stem: "displacement",
             title: "Displacement from the static state: topdrive x(t) and BHA y(t)",
             y_label: "displacement [m]",
+            x_label: TIME_AXIS,
             time_s: &tr.t_s,
             top: &tr.x_m,
             bottom: &tr.y_m,
@@ -231,6 +232,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             file_stem: "velocity",
             title: "Velocity: topdrive and BHA",
             y_label: "velocity [m/s]",
+            x_label: TIME_AXIS,
             time_s: &tr.t_s,
             top: &tr.vx_m_s,
             bottom: &tr.vy_m_s,
@@ -242,6 +244,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             file_stem: "acceleration",
             title: "Acceleration: topdrive and BHA",
             y_label: "acceleration [m/s²]",
+            x_label: TIME_AXIS,
             time_s: &tr.t_s,
             top: &tr.ax_m_s2,
             bottom: &tr.ay_m_s2,
@@ -253,6 +256,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             file_stem: "tension",
             title: "Effective tension of the drill pipe at top and bottom",
             y_label: "tension [kN]",
+            x_label: TIME_AXIS,
             time_s: &tr.t_s,
             top: &top_kn,
             bottom: &bottom_kn,

@@ -25,6 +25,8 @@ pub struct Figure<'a> {
     pub title: &'a str,
     /// Y axis label including the unit, e.g. "displacement [m]".
     pub y_label: &'a str,
+    /// X axis label including the unit: `TIME_AXIS` for time series.
+    pub x_label: &'a str,
     /// Sample times in seconds (non-decreasing).
     pub time_s: &'a [f64],
     /// Top (platform) series, same length as `time_s`.
@@ -44,7 +46,8 @@ const WIDTH: u32 = 1200;
 const HEIGHT: u32 = 700;
 
 const FONT: &str = "sans-serif";
-const X_LABEL: &str = "time [s]";
+/// The x axis label of time series.
+pub const TIME_AXIS: &str = "time [s]";
 const TITLE_SIZE: f64 = 30.0;
 const TICK_SIZE: f64 = 20.0;
 const DESC_SIZE: f64 = 22.0;
@@ -362,6 +365,7 @@ impl Layout {
     fn new<DB: DrawingBackend>(
         area: &DrawingArea<DB, Shift>,
         styles: &Styles,
+        x_label: &str,
         y_label: &str,
         x: &Range<f64>,
         y: &Range<f64>,
@@ -383,7 +387,7 @@ impl Layout {
             x_tick_h = x_tick_h.max(h);
             last_x_w = w;
         }
-        let desc_h = text_size(X_LABEL, &styles.desc)?
+        let desc_h = text_size(x_label, &styles.desc)?
             .1
             .max(text_size(y_label, &styles.desc)?.1);
         let label_dist = 2 * TICK_MARK as u32;
@@ -500,7 +504,14 @@ fn render<DB: DrawingBackend>(
     let mut y_range = prepared.y.clone();
     let mut headroom_added = false;
     let (mut chart, layout, top, bottom, legend_position) = loop {
-        let layout = Layout::new(&body, &styles, figure.y_label, &prepared.x, &y_range)?;
+        let layout = Layout::new(
+            &body,
+            &styles,
+            figure.x_label,
+            figure.y_label,
+            &prepared.x,
+            &y_range,
+        )?;
         let chart = ChartBuilder::on(&body)
             .margin_right(layout.right_margin)
             .x_label_area_size(layout.x_area)
@@ -539,7 +550,7 @@ fn render<DB: DrawingBackend>(
     let y_formatter = |v: &f64| layout.y_fmt.format(*v);
     chart
         .configure_mesh()
-        .x_desc(X_LABEL)
+        .x_desc(figure.x_label)
         .y_desc(figure.y_label)
         .x_labels(N_X_LABELS)
         .y_labels(N_Y_LABELS)
@@ -635,6 +646,7 @@ mod tests {
             file_stem: "displacement",
             title: "Displacement of topdrive and BHA",
             y_label: "displacement [m]",
+            x_label: TIME_AXIS,
             time_s: time,
             top,
             bottom,

@@ -37,6 +37,9 @@ pub struct AnnularSection {
     pub pipe_od_m: f64,
     /// Hole or casing inner diameter D_h around it.
     pub hole_diameter_m: f64,
+    /// String bore (inner diameter d_i) in the section: the mud path inside an open-ended
+    /// string.
+    pub pipe_id_m: f64,
 }
 
 impl AnnularSection {
@@ -50,14 +53,24 @@ impl AnnularSection {
 /// changes (drill pipe / BHA sections crossed with casing / open hole).
 pub fn annular_sections(s: &Scenario) -> Vec<AnnularSection> {
     // String OD intervals, top to bottom.
-    let mut string_parts: Vec<(f64, f64, f64)> = Vec::new(); // (top, bottom, od)
+    let mut string_parts: Vec<(f64, f64, f64, f64)> = Vec::new(); // (top, bottom, od, id)
     let mut top = 0.0;
     let pipe_len = s.pipe_length_m();
-    string_parts.push((0.0, pipe_len, s.string.pipe_outer_diameter_m));
+    string_parts.push((
+        0.0,
+        pipe_len,
+        s.string.pipe_outer_diameter_m,
+        s.string.pipe_inner_diameter_m,
+    ));
     top += pipe_len;
     for b in &s.string.bha {
         if b.length_m > 0.0 {
-            string_parts.push((top, top + b.length_m, b.outer_diameter_m));
+            string_parts.push((
+                top,
+                top + b.length_m,
+                b.outer_diameter_m,
+                b.inner_diameter_m,
+            ));
             top += b.length_m;
         }
     }
@@ -71,7 +84,7 @@ pub fn annular_sections(s: &Scenario) -> Vec<AnnularSection> {
         hole_parts.push((shoe, s.well.depth_m, s.well.hole_diameter_m));
     }
     let mut out = Vec::new();
-    for &(st, sb, od) in &string_parts {
+    for &(st, sb, od, id) in &string_parts {
         for &(ht, hb, dh) in &hole_parts {
             let t = st.max(ht);
             let b = sb.min(hb);
@@ -81,6 +94,7 @@ pub fn annular_sections(s: &Scenario) -> Vec<AnnularSection> {
                     length_m: b - t,
                     pipe_od_m: od,
                     hole_diameter_m: dh,
+                    pipe_id_m: id,
                 });
             }
         }

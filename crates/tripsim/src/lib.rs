@@ -20,6 +20,7 @@
 //! - [`integration`]: the Dormand-Prince integrator with event location.
 
 pub mod damping;
+pub mod distributed;
 pub mod friction;
 pub mod geometry;
 pub mod hoisting;

@@ -1,19 +1,136 @@
-//! Gel breaking and swab/surge ("plunger") pressure of a closed-end string moving in mud.
+//! Gel breaking, surge and swab pressure of a string moving in mud, and the force it puts
+//! on the string.
 //!
 //! The paper's F_HS = F_HS1 + F_HS2 (eq. 25c): F_HS1 breaks the gel the mud has built at
 //! rest; F_HS2 comes from the extra pressure of pulling (swab) or running (surge) the string
-//! through the mud. Both are computed here per annular section and turned into a force on
-//! the string.
+//! through the mud. Both are computed here per annular section
+//! ([`crate::geometry::AnnularSection`]) with the frictional gradients of
+//! [`crate::rheology`] (API RP 13D (2010)), and turned into a force on the string.
 //!
-//! Force on the string from a section's pressure drop dP: the closed-end pressure acts on
-//! the section's full cross-section pi D_p^2/4, and the mud's wall shear on the pipe is
-//! taken equal to that on the hole wall (exact for a gel at its yield, the usual slot
-//! assumption otherwise), i.e. the pipe carries the fraction D_p/(D_h + D_p) of
-//! dP times the annular area. Together: F = dP pi D_p D_h / 4 ([`section_force_area`]).
+//! **Signs.** The pipe velocity v is up positive (pulling out). A section's frictional
+//! pressure change at the bit is dP_i = -sgn(v) L_i dp/dL(v_e): negative when pulling
+//! (swab), positive when running in (surge). Internally drops are magnitudes "in the return
+//! direction", the direction the displaced mud flows.
+//!
+//! **Closed end** (Burkhardt 1961). All the steel and the bore's mud are displaced through
+//! the annulus: mean annular velocity v_m = v D_p^2/(D_h^2 - D_p^2)
+//! ([`closed_end_velocity_ratio`]), effective velocity v_e = |v_m| + K_c |v|
+//! ([`effective_velocity`]), K_c the clinging constant ([`Clinging`]).
+//!
+//! **Open end.** The displaced volume splits between the annulus and the bore so that the
+//! frictional pressure drop from the bit to the surface is the same along both paths (the
+//! drops of all sections add up along each path). The bore flow is taken relative to the
+//! moving pipe wall (so there is no clinging inside the bore): with q the bore flow
+//! relative to the pipe and A_p = pi D_p^2/4 the closed cross-section, continuity across
+//! any horizontal plane gives the annular flow Q_a,i = -(v A_p,i + q), i.e. relative to the
+//! pipe the two paths together carry the closed-end volume; in the lab frame Q_a + Q_bore =
+//! -v pi (D_p^2 - d_i^2)/4, the displaced steel. q is found by a bracketing root finder
+//! (Brent) on the difference of the two paths' drops, over the whole string
+//! ([`SwabModel::pressure_pa`]). If the bore's mud holds by its yield stress the string
+//! behaves as closed; if an annulus section's effective velocity passes through zero the
+//! mud there is held by its yield stress ("plugged") and carries whatever drop the bore
+//! path sets, shared among the plugged sections in proportion to their yield resistance.
+//! Burkhardt's simpler open-end ratio (equal mean velocities in bore and annulus) is
+//! [`open_end_velocity_ratio`]; it is also the exact split of the inertial pressure when
+//! the clinging constant is zero ([`SwabModel::inertial_pressure_pa`]).
+//!
+//! **Force on the string from a section's pressure drop dP** (closed end). The closed-end
+//! pressure acts on the section's full cross-section pi D_p^2/4 (for stepped strings each
+//! section's dP acts on its own cross-section, shoulders included, by summation by parts),
+//! and the mud's wall shear on the pipe is taken equal to that on the hole wall (exact for
+//! a gel at its yield, the usual slot assumption otherwise): the force balance of the
+//! annular mud dP pi (D_h^2 - D_p^2)/4 = tau pi (D_p + D_h) L gives the pipe the fraction
+//! D_p/(D_h + D_p) of dP times the annular area. Together F = dP pi D_p D_h / 4
+//! ([`section_force_area`]).
+//!
+//! **Open end: the same total.** Take the steel together with the mud in its bore as one
+//! body. Its outside is the closed cylinder of the closed end: annular pressure on the
+//! shoulders and on the full bottom area pi D_p^2/4 (the bit face of the steel ring plus
+//! the bore's mouth, both at the bit pressure), and the outer wall shear. The bore's mud is
+//! in steady flow, so the forces on it balance: the bore's wall shear on the pipe (pi d_i
+//! L tau_b = dP_b pi d_i^2/4 per section) plus its pressure on the inner shoulders equal
+//! the bit pressure on the bore's mouth. So the force on the steel alone, ring area plus
+//! bore wall shear, is the force on the closed cylinder: F = sum dP_i pi D_p D_h/4 with
+//! the annular drops dP_i of the open-end split (momentum fluxes neglected).
+//!
+//! **Gel.** Breaking the gel takes 4 tau_g L/dD per annular section and 4 tau_g L/d_i per
+//! bore section. A closed string must break the annulus; an open one starts the mud moving
+//! in whichever path breaks first (the smaller total), and the force scales down with the
+//! bit pressure ([`SwabModel::gel_force_n`]).
 
-use crate::geometry::AnnularSection;
-use crate::rheology::AnnularRheology;
+use crate::geometry::{circle_area, AnnularSection};
+use crate::rheology::{
+    Conduit, FlowGeometry, FlowLaw, FlowModel, FlowRegime, FlowResult, Rheology,
+};
+use serde::Serialize;
 use std::f64::consts::PI;
+
+/// Typical sound speed of a water-based mud in a cased hole, m/s (pure water is ~1480 m/s;
+/// solids, gas and the compliance of the casing and pipe lower it).
+pub const DEFAULT_SOUND_SPEED_M_S: f64 = 1300.0;
+
+/// The string's lower end.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PipeEnd {
+    /// Float valve or plugged bit: no flow through the bore.
+    Closed,
+    /// Open bore: mud flows through the bore and the annulus.
+    Open,
+}
+
+/// The mud clinging constant K_c (Burkhardt 1961): the fraction of the pipe speed the mud
+/// is dragged along with.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Clinging {
+    /// One value for every section (0.45 is the textbook value).
+    Given(f64),
+    /// Per section from the diameter ratio and the flow regime ([`clinging_constant`]).
+    Computed,
+}
+
+/// What a [`SwabModel`] is built from, besides the annular sections.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SwabSettings {
+    pub rheology: Rheology,
+    pub density_kg_m3: f64,
+    /// Gel strength the mud has built at rest, Pa.
+    pub gel_strength_pa: f64,
+    pub end: PipeEnd,
+    pub clinging: Clinging,
+    pub flow_model: FlowModel,
+    /// Sound speed of the mud, bounding the inertial pressure (water hammer), m/s.
+    pub sound_speed_m_s: f64,
+}
+
+impl SwabSettings {
+    /// Check every setting; [`SwabModel::new`] assumes they pass.
+    pub fn validate(&self) -> Result<(), String> {
+        self.rheology.validate()?;
+        let positive = |name: &str, x: f64| {
+            if x.is_finite() && x > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("{name} must be positive and finite, got {x}"))
+            }
+        };
+        positive("mud density", self.density_kg_m3)?;
+        positive("mud sound speed", self.sound_speed_m_s)?;
+        if !(self.gel_strength_pa.is_finite() && self.gel_strength_pa >= 0.0) {
+            return Err(format!(
+                "gel strength must be finite and not negative, got {} Pa",
+                self.gel_strength_pa
+            ));
+        }
+        if let Clinging::Given(k) = self.clinging {
+            if !(0.0..=1.0).contains(&k) {
+                return Err(format!("the clinging constant must lie in [0, 1], got {k}"));
+            }
+        }
+        Ok(())
+    }
+}
 
 /// Annular mud velocity per unit pipe velocity, closed end (Burkhardt 1961):
 /// v_m = v_p D_p^2 / (D_h^2 - D_p^2).
@@ -21,8 +138,10 @@ pub fn closed_end_velocity_ratio(pipe_od: f64, hole_d: f64) -> f64 {
     pipe_od * pipe_od / (hole_d * hole_d - pipe_od * pipe_od)
 }
 
-/// Annular mud velocity per unit pipe velocity, open end, mud flowing inside too with equal
-/// pressure drops neglected (Burkhardt 1961): v_m = v_p (D_p^2 - d_i^2)/(D_h^2 - D_p^2 + d_i^2).
+/// Burkhardt's (1961) simple open-end ratio: the displaced steel shared by annulus and bore
+/// in proportion to their areas (equal mean velocities in both),
+/// v_m = v_p (D_p^2 - d_i^2)/(D_h^2 - D_p^2 + d_i^2). The frictional split of
+/// [`SwabModel`] replaces it; it is the inertial split with K_c = 0.
 pub fn open_end_velocity_ratio(pipe_od: f64, pipe_id: f64, hole_d: f64) -> f64 {
     (pipe_od * pipe_od - pipe_id * pipe_id)
         / (hole_d * hole_d - pipe_od * pipe_od + pipe_id * pipe_id)
@@ -34,86 +153,398 @@ pub fn effective_velocity(pipe_speed: f64, velocity_ratio: f64, clinging_constan
     (velocity_ratio + clinging_constant) * pipe_speed.abs()
 }
 
+/// Laminar clinging constant of a Newtonian mud in a concentric annulus, exact:
+/// K_c = -1/(2 ln alpha) - alpha^2/(1 - alpha^2), alpha = D_p/D_h.
+///
+/// Derivation. In laminar flow the pipe's drag and the pressure-driven flow superpose. The
+/// drag flow is the Couette profile of the inner wall (radius R_i = alpha R_o) moving at V
+/// inside a fixed outer wall with no pressure gradient: u = V ln(r/R_o)/ln(alpha). Its mean
+/// velocity over the annulus is
+///
+/// ```text
+/// u_mean = 2/(R_o^2 - R_i^2) int_{R_i}^{R_o} u r dr
+///        = 2V/(ln(alpha) (R_o^2 - R_i^2)) [r^2/2 ln(r/R_o) - r^2/4]_{R_i}^{R_o}
+///        = V [-1/(2 ln alpha) - alpha^2/(1 - alpha^2)] = K_c V.
+/// ```
+///
+/// The closed annulus must return the displaced mud at mean velocity v_m, so the
+/// pressure-driven part carries v_m + K_c V: the gradient is the stationary-wall one at
+/// v_e = v_m + K_c V. As alpha -> 1 (the slot) K_c = 1/2 - (1 - alpha)/6 - ... -> 1/2
+/// (series used within 1e-4 of 1, where the two terms cancel); K_c -> 0 as alpha -> 0.
+pub fn newtonian_clinging_constant(diameter_ratio: f64) -> f64 {
+    let a = diameter_ratio;
+    let x = 1.0 - a;
+    if a <= 0.0 {
+        0.0
+    } else if x < 1e-4 {
+        0.5 - x / 6.0 - x * x / 12.0
+    } else {
+        // ln(alpha) = ln_1p(-x) and 1 - alpha^2 = x (1 + alpha), both accurate near 1.
+        -1.0 / (2.0 * (-x).ln_1p()) - a * a / (x * (1.0 + a))
+    }
+}
+
+/// Guo and Liu's laminar clinging correlation K_c = 0.275 alpha + 0.25, alpha = D_p/D_h
+/// (Guo & Liu, *Applied Drilling Circulation Systems*, 2011). Within 0.01 of
+/// [`newtonian_clinging_constant`] for alpha in 0.4..0.8 (tested); kept for comparison.
+pub fn guo_liu_laminar_clinging_constant(diameter_ratio: f64) -> f64 {
+    0.275 * diameter_ratio + 0.25
+}
+
+/// Guo and Liu's turbulent clinging correlation K_c = 0.1 alpha + 0.41 (Guo & Liu 2011).
+pub fn guo_liu_turbulent_clinging_constant(diameter_ratio: f64) -> f64 {
+    0.1 * diameter_ratio + 0.41
+}
+
+/// K_c between its laminar and turbulent values: laminar below Re_L, turbulent above Re_T,
+/// linear in Re between.
+fn interpolate_clinging(k_lam: f64, k_turb: f64, re: f64, re_l: f64, re_t: f64) -> f64 {
+    if re <= re_l {
+        k_lam
+    } else if re >= re_t {
+        k_turb
+    } else {
+        k_lam + (k_turb - k_lam) * (re - re_l) / (re_t - re_l)
+    }
+}
+
+/// Clinging constant by regime: the exact Newtonian laminar value
+/// ([`newtonian_clinging_constant`]) below Re_L, Guo and Liu's turbulent correlation
+/// ([`guo_liu_turbulent_clinging_constant`]) above Re_T, linear in Re between.
+pub fn clinging_constant(
+    diameter_ratio: f64,
+    reynolds: f64,
+    re_laminar: f64,
+    re_turbulent: f64,
+) -> f64 {
+    interpolate_clinging(
+        newtonian_clinging_constant(diameter_ratio),
+        guo_liu_turbulent_clinging_constant(diameter_ratio),
+        reynolds,
+        re_laminar,
+        re_turbulent,
+    )
+}
+
 /// Pressure gradient to break a gel of strength tau_g in an annulus of gap dD:
 /// dP/dL = 4 tau_g / dD (Lapeyrouse, Formulas and Calculations for Drilling; API RP 13D;
-/// field form P[psi] = tau_g[lbf/100ft2] L[ft] / (300 dD[in])).
+/// field form `P[psi] = tau_g[lbf/100ft2] L[ft] / (300 dD[in])`).
 pub fn gel_breaking_gradient(gel_strength_pa: f64, gap: f64) -> f64 {
     4.0 * gel_strength_pa / gap
 }
 
+/// Pressure gradient to break a gel of strength tau_g inside a pipe of bore d_i:
+/// dP/dL = 4 tau_g / d_i (force balance tau_g pi d_i L = dP pi d_i^2/4; API RP 13D field form
+/// `P[psi] = tau_g[lbf/100ft2] L[ft] / (300 d_i[in])`).
+pub fn pipe_gel_breaking_gradient(gel_strength_pa: f64, bore: f64) -> f64 {
+    4.0 * gel_strength_pa / bore
+}
+
 /// Area that turns a section's pressure drop into a force on the string: pi D_p D_h / 4
 /// (closed-end pressure on pi D_p^2/4 plus the pipe's share of the wall shear; see the
-/// module documentation).
+/// module documentation; the same total holds for an open end).
 pub fn section_force_area(section: &AnnularSection) -> f64 {
     PI * section.pipe_od_m * section.hole_diameter_m / 4.0
 }
 
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-struct Section {
-    length_m: f64,
-    gap_m: f64,
-    velocity_ratio: f64,
-    force_area_m2: f64,
+/// Joukowsky's water-hammer pressure rho c |dv| for a velocity change dv, Pa.
+pub fn water_hammer_pressure(density: f64, sound_speed: f64, velocity_change: f64) -> f64 {
+    density * sound_speed * velocity_change.abs()
 }
 
-/// Swab/surge and gel model of a closed-end string; the BHA's velocity drives it (the
-/// paper's lumping of F_HS at the BHA).
-#[derive(Debug)]
+/// One section's row in [`SwabModel::sections_report`]. Velocities up positive (lab frame
+/// for the annulus, relative to the pipe for the bore).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SectionReport {
+    pub top_m: f64,
+    pub length_m: f64,
+    pub pipe_od_m: f64,
+    pub hole_diameter_m: f64,
+    pub pipe_id_m: f64,
+    pub gap_m: f64,
+    /// Mean mud velocity in the annulus (lab frame, up positive).
+    pub annular_velocity_m_s: f64,
+    pub clinging_constant: f64,
+    /// |v_m + K_c v|: the velocity the frictional gradient is evaluated at.
+    pub effective_velocity_m_s: f64,
+    pub reynolds: f64,
+    pub regime: FlowRegime,
+    /// The section's share of the bit pressure change, Pa (negative: swab).
+    pub pressure_change_pa: f64,
+    /// Open end: the annular mud here is held by its yield stress (v_e = 0).
+    pub plugged: bool,
+    /// Mean bore velocity relative to the pipe, up positive (0 for a closed end).
+    pub bore_velocity_m_s: f64,
+    pub bore_reynolds: f64,
+    pub bore_regime: FlowRegime,
+    /// Bore pressure change of the section, Pa (0 for a closed end).
+    pub bore_pressure_change_pa: f64,
+}
+
+/// Per-section constants.
+#[derive(Clone, Debug, PartialEq)]
+struct Section {
+    geometry: AnnularSection,
+    annulus_area_m2: f64,
+    /// pi D_p^2/4.
+    closed_area_m2: f64,
+    bore_area_m2: f64,
+    force_area_m2: f64,
+    closed_ratio: f64,
+    kc_laminar: f64,
+    kc_turbulent: f64,
+    /// K_c as the effective velocity goes to zero (given, or laminar).
+    kc_rest: f64,
+    annulus: Conduit,
+    bore: Option<Conduit>,
+    /// Yield-stress drop of the annulus (L times the v -> 0+ gradient), Pa.
+    annulus_yield_drop_pa: f64,
+    bore_yield_drop_pa: f64,
+    /// Open end: bore flow per unit pipe speed (m2) at which v_e = 0 here.
+    sigma_zero_m2: f64,
+}
+
+impl Section {
+    /// Annular velocity per unit pipe speed in the return direction when the bore carries
+    /// sigma (m2) per unit pipe speed relative to the pipe: (A_p - sigma)/A_a.
+    fn ratio(&self, sigma: f64) -> f64 {
+        (self.closed_area_m2 - sigma) / self.annulus_area_m2
+    }
+}
+
+/// The annulus of one section at one state.
+#[derive(Clone, Copy, Debug)]
+struct AnnulusState {
+    kc: f64,
+    flow: FlowResult,
+    /// v_e in the return direction, m/s (negative: reversed).
+    ve: f64,
+    /// Pressure drop in the return direction, Pa.
+    drop_pa: f64,
+}
+
+/// The open-end split: bore flow per unit pipe speed relative to the pipe, m2.
+#[derive(Clone, Copy, Debug)]
+struct Split {
+    sigma: f64,
+    /// Final bracket of the root finder.
+    lo: f64,
+    hi: f64,
+    /// Total bore drop at sigma (the bit pressure when an annulus section is plugged).
+    bore_drop_pa: f64,
+    /// The bore's mud holds (sigma = 0): the string behaves as closed.
+    bore_held: bool,
+}
+
+/// Sums over the annulus at an open-end split.
+#[derive(Clone, Copy, Debug, Default)]
+struct OpenSums {
+    drop_flowing: f64,
+    force_flowing: f64,
+    cap_plugged: f64,
+    cap_force_plugged: f64,
+}
+
+/// Most K_c <-> regime iterations per section (each one a gradient evaluation; 2 or 3
+/// reach 1e-12 outside the transition).
+const CLINGING_ITERATIONS: usize = 8;
+
+/// Swab/surge and gel model of the string; the BHA's velocity drives it (the paper's
+/// lumping of F_HS at the BHA). Build once per run; the force and pressure methods
+/// allocate nothing.
+#[derive(Clone, Debug)]
 pub struct SwabModel {
+    settings: SwabSettings,
+    law: FlowLaw,
     sections: Vec<Section>,
-    clinging_constant: f64,
-    rheology: Box<dyn AnnularRheology>,
+    /// Open end with a bore in every section.
+    bore_open: bool,
+    /// K_c follows the regime (computed clinging with the API friction model).
+    regime_clinging: bool,
+    /// Upper bracket of the open-end split, m2.
+    sigma_upper_m2: f64,
     gel_force_n: f64,
     yield_force_n: f64,
 }
 
 impl SwabModel {
-    pub fn new(
-        annulus: &[AnnularSection],
-        clinging_constant: f64,
-        gel_strength_pa: f64,
-        rheology: Box<dyn AnnularRheology>,
-    ) -> Self {
-        let sections: Vec<Section> = annulus
+    /// Build the model of `sections` (surface to bit). The settings are assumed valid
+    /// ([`SwabSettings::validate`]; [`Self::try_new`] checks).
+    pub fn new(sections: &[AnnularSection], settings: &SwabSettings) -> Self {
+        let law = FlowLaw::new(
+            &settings.rheology,
+            settings.density_kg_m3,
+            settings.flow_model,
+        );
+        let bore_open = settings.end == PipeEnd::Open
+            && !sections.is_empty()
+            && sections.iter().all(|s| s.pipe_id_m > 0.0);
+        let sections: Vec<Section> = sections
             .iter()
-            .map(|a| Section {
-                length_m: a.length_m,
-                gap_m: a.gap_m(),
-                velocity_ratio: closed_end_velocity_ratio(a.pipe_od_m, a.hole_diameter_m),
-                force_area_m2: section_force_area(a),
+            .map(|a| {
+                let alpha = a.pipe_od_m / a.hole_diameter_m;
+                let kc_laminar = newtonian_clinging_constant(alpha);
+                let kc_turbulent = guo_liu_turbulent_clinging_constant(alpha);
+                let kc_rest = match settings.clinging {
+                    Clinging::Given(k) => k,
+                    Clinging::Computed => kc_laminar,
+                };
+                let annulus = law.conduit(FlowGeometry::Annulus {
+                    hydraulic_diameter_m: a.gap_m(),
+                });
+                let bore = (a.pipe_id_m > 0.0).then(|| {
+                    law.conduit(FlowGeometry::Pipe {
+                        diameter_m: a.pipe_id_m,
+                    })
+                });
+                let annulus_area_m2 = circle_area(a.hole_diameter_m) - circle_area(a.pipe_od_m);
+                let closed_area_m2 = circle_area(a.pipe_od_m);
+                Section {
+                    geometry: a.clone(),
+                    annulus_area_m2,
+                    closed_area_m2,
+                    bore_area_m2: circle_area(a.pipe_id_m.max(0.0)),
+                    force_area_m2: section_force_area(a),
+                    closed_ratio: closed_end_velocity_ratio(a.pipe_od_m, a.hole_diameter_m),
+                    kc_laminar,
+                    kc_turbulent,
+                    kc_rest,
+                    annulus,
+                    bore,
+                    annulus_yield_drop_pa: law.yield_gradient(&annulus) * a.length_m,
+                    bore_yield_drop_pa: bore.map_or(0.0, |b| law.yield_gradient(&b) * a.length_m),
+                    sigma_zero_m2: closed_area_m2 + kc_rest * annulus_area_m2,
+                }
             })
             .collect();
-        let gel_force_n = sections
+        let kc_max = |s: &Section| match settings.clinging {
+            Clinging::Given(k) => k,
+            Clinging::Computed => s.kc_laminar.max(s.kc_turbulent),
+        };
+        let sigma_upper_m2 = sections
             .iter()
-            .map(|s| gel_breaking_gradient(gel_strength_pa, s.gap_m) * s.length_m * s.force_area_m2)
-            .sum();
-        let yield_force_n = sections
-            .iter()
-            .map(|s| rheology.yield_gradient(s.gap_m) * s.length_m * s.force_area_m2)
-            .sum();
-        Self {
+            .map(|s| (s.closed_area_m2 + kc_max(s) * s.annulus_area_m2) * 1.01)
+            .fold(0.0, f64::max)
+            + 1e-12;
+        let mut model = Self {
+            settings: *settings,
+            law,
             sections,
-            clinging_constant,
-            rheology,
-            gel_force_n,
-            yield_force_n,
-        }
+            bore_open,
+            regime_clinging: matches!(settings.clinging, Clinging::Computed)
+                && settings.flow_model == FlowModel::ApiRp13d,
+            sigma_upper_m2,
+            gel_force_n: 0.0,
+            yield_force_n: 0.0,
+        };
+        model.gel_force_n = model.gel_force_for(settings.gel_strength_pa);
+        model.yield_force_n = model.totals(0.0).1;
+        model
     }
 
-    /// Force needed to break the gel (F_HS1), N.
+    /// [`Self::new`] after checking the settings and the sections (positive lengths-or-zero,
+    /// hole wider than the pipe, bore narrower than the pipe).
+    pub fn try_new(sections: &[AnnularSection], settings: &SwabSettings) -> Result<Self, String> {
+        settings.validate()?;
+        for (i, s) in sections.iter().enumerate() {
+            let ok = s.length_m.is_finite()
+                && s.length_m >= 0.0
+                && s.pipe_od_m.is_finite()
+                && s.pipe_od_m > 0.0
+                && s.hole_diameter_m.is_finite()
+                && s.hole_diameter_m > s.pipe_od_m
+                && s.pipe_id_m.is_finite()
+                && s.pipe_id_m >= 0.0
+                && s.pipe_id_m < s.pipe_od_m;
+            if !ok {
+                return Err(format!(
+                    "annular section {i} is not a pipe of bore < OD inside a wider hole: {s:?}"
+                ));
+            }
+        }
+        Ok(Self::new(sections, settings))
+    }
+
+    pub fn settings(&self) -> &SwabSettings {
+        &self.settings
+    }
+
+    pub fn flow_law(&self) -> &FlowLaw {
+        &self.law
+    }
+
+    /// Whether mud flows through the bore (open end, and a bore in every section).
+    pub fn bore_is_open(&self) -> bool {
+        self.bore_open
+    }
+
+    /// Force needed to break the gel (F_HS1), N. Closed end: sum 4 tau_g L/dD pi D_p D_h/4.
+    /// Open end: the same times min(1, P_bore/P_annulus) with P the gel-breaking pressures
+    /// of the two paths: if the bore breaks first, the bit pressure is capped at P_bore and
+    /// the annular gel, stressed below its strength in proportion, grips the pipe less.
     pub fn gel_force_n(&self) -> f64 {
         self.gel_force_n
     }
 
-    /// Pressure at the bit needed to break the gel, Pa.
-    pub fn gel_pressure_pa(&self, gel_strength_pa: f64) -> f64 {
-        self.sections
+    fn gel_force_for(&self, gel_strength_pa: f64) -> f64 {
+        let closed: f64 = self
+            .sections
             .iter()
-            .map(|s| gel_breaking_gradient(gel_strength_pa, s.gap_m) * s.length_m)
-            .sum()
+            .map(|s| {
+                gel_breaking_gradient(gel_strength_pa, s.geometry.gap_m())
+                    * s.geometry.length_m
+                    * s.force_area_m2
+            })
+            .sum();
+        if !self.bore_open {
+            return closed;
+        }
+        let (annulus, bore) = self.gel_pressures(gel_strength_pa);
+        if bore < annulus {
+            closed * bore / annulus
+        } else {
+            closed
+        }
     }
 
-    /// Resistance of the flowing mud as the speed goes to zero (yield stress), N.
+    /// Gel-breaking pressures of the annulus and of the bore (infinite if closed), Pa.
+    fn gel_pressures(&self, gel_strength_pa: f64) -> (f64, f64) {
+        let annulus = self
+            .sections
+            .iter()
+            .map(|s| {
+                gel_breaking_gradient(gel_strength_pa, s.geometry.gap_m()) * s.geometry.length_m
+            })
+            .sum();
+        let bore = if self.bore_open {
+            self.sections
+                .iter()
+                .map(|s| {
+                    pipe_gel_breaking_gradient(gel_strength_pa, s.geometry.pipe_id_m)
+                        * s.geometry.length_m
+                })
+                .sum()
+        } else {
+            f64::INFINITY
+        };
+        (annulus, bore)
+    }
+
+    /// Pressure at the bit needed to break a gel of strength `gel_strength_pa`, Pa: the
+    /// annulus's sum 4 tau_g L/dD for a closed end, the smaller of that and the bore's sum
+    /// 4 tau_g L/d_i for an open end.
+    pub fn gel_pressure_pa(&self, gel_strength_pa: f64) -> f64 {
+        let (annulus, bore) = self.gel_pressures(gel_strength_pa);
+        annulus.min(bore)
+    }
+
+    /// [`Self::gel_pressure_pa`] at the settings' gel strength.
+    pub fn gel_breaking_pressure_pa(&self) -> f64 {
+        self.gel_pressure_pa(self.settings.gel_strength_pa)
+    }
+
+    /// Resistance of the flowing mud as the speed goes to zero (yield stress), N: the limit
+    /// of [`Self::resisting_force_n`] as v -> 0+.
     pub fn yield_force_n(&self) -> f64 {
         self.yield_force_n
     }
@@ -124,27 +555,13 @@ impl SwabModel {
         if v == 0.0 {
             return 0.0;
         }
-        let dp: f64 = self
-            .sections
-            .iter()
-            .map(|s| {
-                let ve = effective_velocity(v, s.velocity_ratio, self.clinging_constant);
-                self.rheology.pressure_gradient(ve, s.gap_m) * s.length_m
-            })
-            .sum();
-        -dp * v.signum()
+        -self.totals(v.abs()).0 * v.signum()
     }
 
     /// Magnitude of the mud's resistance to the string moving at speed |v| (F_HS2), N; its
     /// limit at zero speed is [`Self::yield_force_n`].
     pub fn resisting_force_n(&self, v: f64) -> f64 {
-        self.sections
-            .iter()
-            .map(|s| {
-                let ve = effective_velocity(v, s.velocity_ratio, self.clinging_constant);
-                self.rheology.pressure_gradient(ve, s.gap_m) * s.length_m * s.force_area_m2
-            })
-            .sum()
+        self.totals(v.abs()).1
     }
 
     /// The speed-dependent part of the resistance, as a signed force on the BHA (up
@@ -155,14 +572,375 @@ impl SwabModel {
         }
         -(self.resisting_force_n(v) - self.yield_force_n) * v.signum()
     }
+
+    /// Inertial pressure change at the bit while the pipe at velocity `v` accelerates at
+    /// `a` (both up positive), Pa; add it to the frictional [`Self::pressure_pa`].
+    ///
+    /// Closed end (Burkhardt 1961; Bourgoyne et al., *Applied Drilling Engineering*,
+    /// §4.13): the annular mud accelerates at a (v_m/v + K_c), so
+    /// dP = -rho a sum L_i (v_m/v ratio_i + K_c,i). Open end: the bore's mud (lab
+    /// acceleration a (1 - sigma/A_b)) and the annulus's must give the same bit pressure:
+    /// sum L (1 - sigma/A_b) = -sum L ((A_p - sigma)/A_a + K_c), linear in sigma; then
+    /// dP = rho a sum L_i (1 - sigma/A_b,i). For one section and K_c = 0 this is
+    /// -rho a L times Burkhardt's open-end ratio ([`open_end_velocity_ratio`]). K_c is the
+    /// frictional state's at speed |v|. The mud is incompressible here, so the result is
+    /// bounded in magnitude by the water-hammer value rho c |v| ([`water_hammer_pressure`],
+    /// c the settings' sound speed).
+    pub fn inertial_pressure_pa(&self, v: f64, a: f64) -> f64 {
+        let rho = self.settings.density_kg_m3;
+        let speed = v.abs();
+        let p = if self.bore_open {
+            let split = self.open_split(speed);
+            let (mut num, mut den, mut bore_sum) = (0.0, 0.0, 0.0);
+            for s in &self.sections {
+                let kc = self.annulus_state(s, s.ratio(split.sigma), speed).kc;
+                let l = s.geometry.length_m;
+                num += l * (s.closed_area_m2 / s.annulus_area_m2 + kc) + l;
+                den += l / s.annulus_area_m2 + l / s.bore_area_m2;
+                bore_sum += l / s.bore_area_m2;
+            }
+            let sigma = num / den;
+            let length: f64 = self.sections.iter().map(|s| s.geometry.length_m).sum();
+            rho * a * (length - sigma * bore_sum)
+        } else {
+            let sum: f64 = self
+                .sections
+                .iter()
+                .map(|s| {
+                    let kc = self.annulus_state(s, s.closed_ratio, speed).kc;
+                    s.geometry.length_m * (s.closed_ratio + kc)
+                })
+                .sum();
+            -rho * a * sum
+        };
+        let bound = water_hammer_pressure(rho, self.settings.sound_speed_m_s, v);
+        p.clamp(-bound, bound)
+    }
+
+    /// Section by section state at pipe velocity `v`, for a calculator.
+    pub fn sections_report(&self, v: f64) -> Vec<SectionReport> {
+        let speed = v.abs();
+        // Pressure changes and velocities take the sign of -v (zero at rest).
+        let against = |x: f64| if v == 0.0 { 0.0 } else { -v.signum() * x };
+        let row = |s: &Section, ratio: f64, st: &AnnulusState| SectionReport {
+            top_m: s.geometry.top_m,
+            length_m: s.geometry.length_m,
+            pipe_od_m: s.geometry.pipe_od_m,
+            hole_diameter_m: s.geometry.hole_diameter_m,
+            pipe_id_m: s.geometry.pipe_id_m,
+            gap_m: s.geometry.gap_m(),
+            annular_velocity_m_s: against(ratio * speed),
+            clinging_constant: st.kc,
+            effective_velocity_m_s: st.ve.abs(),
+            reynolds: st.flow.reynolds,
+            regime: st.flow.regime,
+            pressure_change_pa: against(st.drop_pa),
+            plugged: false,
+            bore_velocity_m_s: 0.0,
+            bore_reynolds: 0.0,
+            bore_regime: FlowRegime::Laminar,
+            bore_pressure_change_pa: 0.0,
+        };
+        if !self.bore_open {
+            return self
+                .sections
+                .iter()
+                .map(|s| {
+                    row(
+                        s,
+                        s.closed_ratio,
+                        &self.annulus_state(s, s.closed_ratio, speed),
+                    )
+                })
+                .collect();
+        }
+        let split = self.open_split(speed);
+        let sums = self.open_sums(&split, speed);
+        let per_cap = self.plugged_drop_per_cap(&split, &sums);
+        let bore_cap: f64 = self.sections.iter().map(|s| s.bore_yield_drop_pa).sum();
+        let bit_drop = self.open_totals(&split, &sums).0;
+        self.sections
+            .iter()
+            .map(|s| {
+                let ratio = s.ratio(split.sigma);
+                let st = self.annulus_state(s, ratio, speed);
+                let mut r = row(s, ratio, &st);
+                if self.is_plugged(s, &split) {
+                    r.plugged = true;
+                    r.pressure_change_pa = against(per_cap * s.annulus_yield_drop_pa);
+                }
+                let Some(bore) = s.bore else {
+                    return r; // not reached: an open bore has a conduit in every section
+                };
+                let vb = split.sigma * speed / s.bore_area_m2;
+                let flow = self.law.flow(&bore, vb);
+                r.bore_velocity_m_s = against(vb);
+                r.bore_reynolds = flow.reynolds;
+                r.bore_regime = flow.regime;
+                let bore_drop = if split.bore_held {
+                    if bore_cap > 0.0 {
+                        bit_drop * s.bore_yield_drop_pa / bore_cap
+                    } else {
+                        0.0
+                    }
+                } else {
+                    flow.gradient_pa_m * s.geometry.length_m
+                };
+                r.bore_pressure_change_pa = against(bore_drop);
+                r
+            })
+            .collect()
+    }
+
+    /// The annulus of section `s` at annular velocity `ratio` per unit pipe speed (return
+    /// direction) and pipe speed `speed >= 0`; K_c iterated with the regime if computed.
+    /// At speed 0 it is the v -> 0+ limit: the yield drop in the flow's direction.
+    #[inline]
+    fn annulus_state(&self, s: &Section, ratio: f64, speed: f64) -> AnnulusState {
+        let mut kc = s.kc_rest;
+        let mut flow = self.law.flow(&s.annulus, (ratio + kc) * speed);
+        if self.regime_clinging {
+            let (re_l, re_t) = self.law.regime_limits();
+            for _ in 0..CLINGING_ITERATIONS {
+                let next =
+                    interpolate_clinging(s.kc_laminar, s.kc_turbulent, flow.reynolds, re_l, re_t);
+                if (next - kc).abs() <= 1e-12 {
+                    break;
+                }
+                kc = next;
+                flow = self.law.flow(&s.annulus, (ratio + kc) * speed);
+            }
+        }
+        let direction = ratio + kc;
+        let drop = flow.gradient_pa_m * s.geometry.length_m;
+        AnnulusState {
+            kc,
+            flow,
+            ve: direction * speed,
+            drop_pa: if direction > 0.0 {
+                drop
+            } else if direction < 0.0 {
+                -drop
+            } else {
+                0.0
+            },
+        }
+    }
+
+    /// (Bit pressure drop in the return direction, force magnitude) at speed >= 0.
+    fn totals(&self, speed: f64) -> (f64, f64) {
+        if self.bore_open {
+            let split = self.open_split(speed);
+            let sums = self.open_sums(&split, speed);
+            self.open_totals(&split, &sums)
+        } else {
+            self.sections.iter().fold((0.0, 0.0), |(p, f), s| {
+                let d = self.annulus_state(s, s.closed_ratio, speed).drop_pa;
+                (p + d, f + d * s.force_area_m2)
+            })
+        }
+    }
+
+    fn annulus_drop(&self, sigma: f64, speed: f64) -> f64 {
+        self.sections
+            .iter()
+            .map(|s| self.annulus_state(s, s.ratio(sigma), speed).drop_pa)
+            .sum()
+    }
+
+    /// Total bore drop with the bore carrying sigma speed (m3/s) relative to the pipe; at
+    /// sigma = 0 the yield drop (the bore's limit as flow starts).
+    fn bore_drop(&self, sigma: f64, speed: f64) -> f64 {
+        self.sections
+            .iter()
+            .map(|s| match &s.bore {
+                Some(b) => {
+                    self.law
+                        .flow(b, sigma * speed / s.bore_area_m2)
+                        .gradient_pa_m
+                        * s.geometry.length_m
+                }
+                None => f64::INFINITY,
+            })
+            .sum()
+    }
+
+    /// Solve the open-end split at speed >= 0: annulus drop = bore drop. Brent's method on
+    /// a decreasing function of sigma; no allocation.
+    fn open_split(&self, speed: f64) -> Split {
+        let f = |sigma: f64| self.annulus_drop(sigma, speed) - self.bore_drop(sigma, speed);
+        let f0 = f(0.0);
+        if f0.is_nan() || f0 <= 0.0 {
+            return Split {
+                sigma: 0.0,
+                lo: 0.0,
+                hi: 0.0,
+                bore_drop_pa: self.bore_drop(0.0, speed),
+                bore_held: true,
+            };
+        }
+        let mut hi = self.sigma_upper_m2;
+        let mut f_hi = f(hi);
+        let mut tries = 0;
+        while f_hi > 0.0 && tries < 60 {
+            hi *= 2.0;
+            f_hi = f(hi);
+            tries += 1;
+        }
+        let (best, other) = brent(&f, 0.0, hi, f0, f_hi, 1e-14 * self.sigma_upper_m2);
+        Split {
+            sigma: best,
+            lo: best.min(other),
+            hi: best.max(other),
+            bore_drop_pa: self.bore_drop(best, speed),
+            bore_held: false,
+        }
+    }
+
+    /// Whether section `s`'s effective velocity passes through zero within the split's
+    /// final bracket while it has a yield stress to hold.
+    fn is_plugged(&self, s: &Section, split: &Split) -> bool {
+        if split.bore_held || s.annulus_yield_drop_pa <= 0.0 {
+            return false;
+        }
+        let margin = 1e-12 * self.sigma_upper_m2;
+        s.sigma_zero_m2 >= split.lo - margin && s.sigma_zero_m2 <= split.hi + margin
+    }
+
+    fn open_sums(&self, split: &Split, speed: f64) -> OpenSums {
+        let mut sums = OpenSums::default();
+        for s in &self.sections {
+            if self.is_plugged(s, split) {
+                sums.cap_plugged += s.annulus_yield_drop_pa;
+                sums.cap_force_plugged += s.annulus_yield_drop_pa * s.force_area_m2;
+            } else {
+                let d = self.annulus_state(s, s.ratio(split.sigma), speed).drop_pa;
+                sums.drop_flowing += d;
+                sums.force_flowing += d * s.force_area_m2;
+            }
+        }
+        sums
+    }
+
+    /// Drop per unit yield drop of the plugged sections: they carry what the bore sets less
+    /// what the flowing sections take.
+    fn plugged_drop_per_cap(&self, split: &Split, sums: &OpenSums) -> f64 {
+        if sums.cap_plugged > 0.0 {
+            (split.bore_drop_pa - sums.drop_flowing) / sums.cap_plugged
+        } else {
+            0.0
+        }
+    }
+
+    fn open_totals(&self, split: &Split, sums: &OpenSums) -> (f64, f64) {
+        if sums.cap_plugged > 0.0 {
+            let per_cap = self.plugged_drop_per_cap(split, sums);
+            (
+                split.bore_drop_pa,
+                sums.force_flowing + per_cap * sums.cap_force_plugged,
+            )
+        } else {
+            (sums.drop_flowing, sums.force_flowing)
+        }
+    }
+}
+
+/// Brent's method (Brent 1973; the zbrent form of Press et al., *Numerical Recipes*) for a
+/// root of `f` bracketed by a and b (f(a), f(b) of opposite signs). Returns the best
+/// estimate and the other end of the final bracket, width <= 2 (2 eps |b| + tol/2), or the
+/// root twice if f vanishes there exactly. A jump through zero is bracketed like a root.
+fn brent(f: &impl Fn(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, tol: f64) -> (f64, f64) {
+    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
+    let (mut c, mut fc) = (b, fb);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..200 {
+        if (fb > 0.0 && fc > 0.0) || (fb < 0.0 && fc < 0.0) {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
+        let xm = 0.5 * (c - b);
+        if fb == 0.0 {
+            return (b, b);
+        }
+        if xm.abs() <= tol1 {
+            return (b, c);
+        }
+        if e.abs() >= tol1 && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * xm * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            }
+            p = p.abs();
+            let min1 = 3.0 * xm * q - (tol1 * q).abs();
+            let min2 = (e * q).abs();
+            if 2.0 * p < min1.min(min2) {
+                e = d;
+                d = p / q;
+            } else {
+                d = xm;
+                e = d;
+            }
+        } else {
+            d = xm;
+            e = d;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
+        fb = f(b);
+    }
+    (b, c)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::circle_area;
-    use crate::rheology::Bingham;
-    use crate::units::{FOOT_M, INCH_M, LBF_PER_100FT2_PA, PSI_PA};
+    use crate::rheology::pressure_gradient;
+    use crate::units::{CENTIPOISE_PA_S, FOOT_M, INCH_M, LBF_PER_100FT2_PA, PSI_PA};
+
+    fn settings(rheology: Rheology, end: PipeEnd) -> SwabSettings {
+        SwabSettings {
+            rheology,
+            density_kg_m3: 1200.0,
+            gel_strength_pa: 4.0,
+            end,
+            clinging: Clinging::Given(0.45),
+            flow_model: FlowModel::LaminarOnly,
+            sound_speed_m_s: DEFAULT_SOUND_SPEED_M_S,
+        }
+    }
+
+    fn section(length_m: f64) -> AnnularSection {
+        AnnularSection {
+            top_m: 0.0,
+            length_m,
+            pipe_od_m: 0.1143,
+            hole_diameter_m: 0.2159,
+            pipe_id_m: 0.0925,
+        }
+    }
 
     /// Newtonian slot, one wall (the pipe) moving at V, closed end: the mud must flow back
     /// at mean velocity v_m. Solving the slot's momentum equation gives the pressure
@@ -171,15 +949,16 @@ mod tests {
     #[test]
     fn newtonian_slot_has_clinging_constant_one_half() {
         let (mu, h, v_pipe, v_m) = (0.02, 0.05, 0.8, 0.6);
-        let newtonian = Bingham {
-            plastic_viscosity_pa_s: mu,
-            yield_point_pa: 0.0,
-        };
+        let newtonian = Rheology::Newtonian { viscosity_pa_s: mu };
         // dD = 2h in the annulus formula.
         let ve = v_m + 0.5 * v_pipe;
-        let g = newtonian.pressure_gradient(ve, 2.0 * h); // = 12 mu ve / h^2
-                                                          // Profile with the pipe wall at s = 0 moving up at V and mud pushed down by -g:
-                                                          // u(s) = V (1 - s) - g h^2/(2 mu) s (1 - s).
+        let geometry = FlowGeometry::Annulus {
+            hydraulic_diameter_m: 2.0 * h,
+        };
+        let g = pressure_gradient(&newtonian, 1000.0, geometry, ve, FlowModel::LaminarOnly)
+            .gradient_pa_m; // = 12 mu ve / h^2
+                            // Profile with the pipe wall at s = 0 moving up at V and mud pushed down by -g:
+                            // u(s) = V (1 - s) - g h^2/(2 mu) s (1 - s).
         let n = 100_000;
         let q: f64 = (0..n)
             .map(|i| {
@@ -204,25 +983,51 @@ mod tests {
 
     #[test]
     fn gel_force_equals_end_pressure_plus_wall_shear() {
-        let s = AnnularSection {
-            top_m: 0.0,
-            length_m: 1000.0,
-            pipe_od_m: 0.1143,
-            hole_diameter_m: 0.2159,
-        };
+        let s = section(1000.0);
         let tau = 5.0;
+        let mud = Rheology::Newtonian {
+            viscosity_pa_s: 0.0,
+        };
         let model = SwabModel::new(
             std::slice::from_ref(&s),
-            0.45,
-            tau,
-            Box::new(Bingham {
-                plastic_viscosity_pa_s: 0.0,
-                yield_point_pa: 0.0,
-            }),
+            &SwabSettings {
+                gel_strength_pa: tau,
+                ..settings(mud, PipeEnd::Closed)
+            },
         );
         let dp = gel_breaking_gradient(tau, s.gap_m()) * s.length_m;
         let expect = dp * circle_area(s.pipe_od_m) + tau * PI * s.pipe_od_m * s.length_m;
         assert!((model.gel_force_n() / expect - 1.0).abs() < 1e-12);
+        assert!((model.gel_pressure_pa(tau) / dp - 1.0).abs() < 1e-12);
+        assert_eq!(model.gel_breaking_pressure_pa(), model.gel_pressure_pa(tau));
+        // Open, bore 3.64 in narrower than the 4 in gap: the annulus breaks first, as closed.
+        let open_settings = SwabSettings {
+            gel_strength_pa: tau,
+            ..settings(mud, PipeEnd::Open)
+        };
+        let open = SwabModel::new(std::slice::from_ref(&s), &open_settings);
+        assert_eq!(open.gel_pressure_pa(tau), model.gel_pressure_pa(tau));
+        assert_eq!(open.gel_force_n(), model.gel_force_n());
+        // 5 1/2 in x 4.67 in pipe in 8 1/2 in hole (3 in gap): the bore breaks first.
+        let wide = AnnularSection {
+            pipe_od_m: 0.1397,
+            pipe_id_m: 0.1186,
+            ..s.clone()
+        };
+        let closed = SwabModel::new(
+            std::slice::from_ref(&wide),
+            &SwabSettings {
+                end: PipeEnd::Closed,
+                ..open_settings
+            },
+        );
+        let open = SwabModel::new(std::slice::from_ref(&wide), &open_settings);
+        let annulus = gel_breaking_gradient(tau, wide.gap_m()) * wide.length_m;
+        let bore = pipe_gel_breaking_gradient(tau, wide.pipe_id_m) * wide.length_m;
+        assert!(bore < annulus);
+        assert!((open.gel_pressure_pa(tau) / bore - 1.0).abs() < 1e-12);
+        let scaled = closed.gel_force_n() * bore / annulus;
+        assert!((open.gel_force_n() / scaled - 1.0).abs() < 1e-12);
     }
 
     #[test]
@@ -238,26 +1043,54 @@ mod tests {
     /// and its zero-speed limit is the yield part.
     #[test]
     fn swab_is_odd_and_split_is_consistent() {
-        let s = AnnularSection {
-            top_m: 0.0,
-            length_m: 4000.0,
-            pipe_od_m: 0.1143,
-            hole_diameter_m: 0.2159,
+        let mud = Rheology::Bingham {
+            plastic_viscosity_pa_s: 16.0 * CENTIPOISE_PA_S,
+            yield_point_pa: 12.0 * LBF_PER_100FT2_PA,
         };
-        let m = SwabModel::new(
-            &[s],
-            0.45,
-            4.0,
-            Box::new(Bingham {
-                plastic_viscosity_pa_s: 0.016,
-                yield_point_pa: 12.0 * LBF_PER_100FT2_PA,
-            }),
+        for end in [PipeEnd::Closed, PipeEnd::Open] {
+            let m = SwabModel::new(&[section(4000.0)], &settings(mud, end));
+            assert!(m.pressure_pa(0.5) < 0.0);
+            assert_eq!(m.pressure_pa(0.5), -m.pressure_pa(-0.5));
+            assert_eq!(m.pressure_pa(0.0), 0.0);
+            let f = m.resisting_force_n(0.5);
+            assert!((f + m.viscous_force_n(0.5) - m.yield_force_n()).abs() < 1e-9 * f);
+            let tiny = m.resisting_force_n(1e-12);
+            eprintln!(
+                "{end:?}: F(0+) = {} N, F(1e-12 m/s) = {tiny} N",
+                m.yield_force_n()
+            );
+            assert!((tiny - m.yield_force_n()).abs() < 1e-6 * m.yield_force_n());
+        }
+    }
+
+    /// Against 30-digit values of -1/(2 ln a) - a^2/(1 - a^2) (mpmath), across the series
+    /// switch at 1 - a = 1e-4.
+    #[test]
+    fn newtonian_clinging_constant_values() {
+        for (a, exact) in [
+            (0.4, 0.355_202_143_492_455_2),
+            (0.5, 0.388_014_187_111_148_4),
+            (0.8, 0.462_932_281_084_497_1),
+            (0.99, 0.498_324_955_304_051_2),
+            (0.999, 0.499_833_249_955_530_5),
+            (0.99995, 0.499_991_666_458_327_8),
+        ] {
+            let k = newtonian_clinging_constant(a);
+            assert!((k - exact).abs() < 1e-12, "{a}: {k} vs {exact}");
+        }
+        assert_eq!(newtonian_clinging_constant(1.0), 0.5);
+        assert_eq!(newtonian_clinging_constant(0.0), 0.0);
+    }
+
+    #[test]
+    fn brent_finds_roots_and_jumps() {
+        let (r, other) = brent(&|x: f64| 2.0 - x * x, 0.0, 2.0, 2.0, -2.0, 1e-15);
+        assert!(
+            (r - 2f64.sqrt()).abs() < 1e-14 && (other - r).abs() < 1e-13,
+            "{r}"
         );
-        assert!(m.pressure_pa(0.5) < 0.0);
-        assert_eq!(m.pressure_pa(0.5), -m.pressure_pa(-0.5));
-        assert_eq!(m.pressure_pa(0.0), 0.0);
-        let f = m.resisting_force_n(0.5);
-        assert!((f + m.viscous_force_n(0.5) - m.yield_force_n()).abs() < 1e-9 * f);
-        assert!((m.resisting_force_n(1e-12) - m.yield_force_n()).abs() < 1e-6);
+        let step = |x: f64| if x < 0.3 { 1.0 } else { -1.0 };
+        let (r, other) = brent(&step, 0.0, 1.0, 1.0, -1.0, 1e-15);
+        assert!(r.min(other) <= 0.3 && r.max(other) >= 0.3 && (r - other).abs() < 1e-14);
     }
 }

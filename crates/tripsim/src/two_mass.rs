@@ -21,9 +21,9 @@ use crate::friction::{wellbore_normal_force, CoulombContact};
 use crate::geometry::{annular_sections, ring_area, StringMasses};
 use crate::hoisting::{ForceTable, Hoist, LineDrive, SpeedProfile};
 use crate::modes::two_dof_frequencies;
-use crate::rheology::Bingham;
+use crate::rheology::{FlowModel, Rheology};
 use crate::scenario::{HoistInput, Scenario};
-use crate::swab::SwabModel;
+use crate::swab::{Clinging, PipeEnd, SwabModel, SwabSettings, DEFAULT_SOUND_SPEED_M_S};
 use serde::Serialize;
 
 /// Contact state of one body.
@@ -152,14 +152,21 @@ impl TwoMass {
             sm.pipe_buoyed_weight_n + sm.bha_buoyed_weight_n,
             s.well.inclination_rad,
         );
+        // Closed end, Bingham slot (laminar), clinging constant as given: the paper's model.
         let swab = SwabModel::new(
             &annular_sections(s),
-            s.mud.clinging_constant,
-            s.mud.gel_strength_pa,
-            Box::new(Bingham {
-                plastic_viscosity_pa_s: s.mud.plastic_viscosity_pa_s,
-                yield_point_pa: s.mud.yield_point_pa,
-            }),
+            &SwabSettings {
+                rheology: Rheology::Bingham {
+                    plastic_viscosity_pa_s: s.mud.plastic_viscosity_pa_s,
+                    yield_point_pa: s.mud.yield_point_pa,
+                },
+                density_kg_m3: s.mud.density_kg_m3,
+                gel_strength_pa: s.mud.gel_strength_pa,
+                end: PipeEnd::Closed,
+                clinging: Clinging::Given(s.mud.clinging_constant),
+                flow_model: FlowModel::LaminarOnly,
+                sound_speed_m_s: DEFAULT_SOUND_SPEED_M_S,
+            },
         );
         Self {
             top_mass_kg,
