@@ -21,9 +21,8 @@ use crate::friction::{wellbore_normal_force, CoulombContact};
 use crate::geometry::{annular_sections, ring_area, StringMasses};
 use crate::hoisting::{ForceTable, Hoist, LineDrive, SpeedProfile};
 use crate::modes::two_dof_frequencies;
-use crate::rheology::{FlowModel, Rheology};
 use crate::scenario::{HoistInput, Scenario};
-use crate::swab::{Clinging, PipeEnd, SwabModel, SwabSettings, DEFAULT_SOUND_SPEED_M_S};
+use crate::swab::SwabModel;
 use serde::Serialize;
 
 /// Contact state of one body.
@@ -153,21 +152,7 @@ impl TwoMass {
             s.well.inclination_rad,
         );
         // Closed end, Bingham slot (laminar), clinging constant as given: the paper's model.
-        let swab = SwabModel::new(
-            &annular_sections(s),
-            &SwabSettings {
-                rheology: Rheology::Bingham {
-                    plastic_viscosity_pa_s: s.mud.plastic_viscosity_pa_s,
-                    yield_point_pa: s.mud.yield_point_pa,
-                },
-                density_kg_m3: s.mud.density_kg_m3,
-                gel_strength_pa: s.mud.gel_strength_pa,
-                end: PipeEnd::Closed,
-                clinging: Clinging::Given(s.mud.clinging_constant),
-                flow_model: FlowModel::LaminarOnly,
-                sound_speed_m_s: DEFAULT_SOUND_SPEED_M_S,
-            },
-        );
+        let swab = SwabModel::new(&annular_sections(s), &s.mud.swab_settings(s.string.end));
         Self {
             top_mass_kg,
             pipe_mass_kg,
@@ -471,7 +456,7 @@ impl TwoMass {
             guide_friction: self.guide,
             wall_friction: self.wall,
             gel_breaking_force_n: self.swab.gel_force_n(),
-            gel_breaking_pressure_pa: self.swab.gel_pressure_pa(s.mud.gel_strength_pa),
+            gel_breaking_pressure_pa: self.swab.gel_breaking_pressure_pa(),
             mud_yield_force_n: self.swab.yield_force_n(),
             bha_static_resistance_n: bha0.static_limit_n,
             damping_n_s_m: self.damping_n_s_m,

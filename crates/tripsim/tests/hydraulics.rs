@@ -622,18 +622,24 @@ fn turbulent_newtonian_pipe_is_blasius() {
     assert!(rel(f, 16.0 / 500.0) < 1e-6, "{f}");
 }
 
-/// The default scenario's swab model is the Bingham slot, closed end, K_c as given, as
-/// before hydraulics were generalised: pressure, forces and gel exactly.
+/// The default scenario's mud with the laminar flow model is the Bingham slot, closed
+/// end, K_c as given: pressure, forces and gel exactly.
 #[test]
-fn default_scenario_keeps_the_bingham_slot() {
-    let s = Scenario::from_toml_str(PAPER).unwrap();
+fn default_scenario_laminar_is_the_bingham_slot() {
+    let mut s = Scenario::from_toml_str(PAPER).unwrap();
+    s.mud.flow_model = FlowModel::LaminarOnly;
     let m = TwoMass::new(&s);
-    let (mu, tau_y, kc, tau_g) = (
-        s.mud.plastic_viscosity_pa_s,
-        s.mud.yield_point_pa,
-        s.mud.clinging_constant,
-        s.mud.gel_strength_pa,
-    );
+    let Rheology::Bingham {
+        plastic_viscosity_pa_s: mu,
+        yield_point_pa: tau_y,
+    } = s.mud.rheology
+    else {
+        panic!("the default mud is Bingham");
+    };
+    let Clinging::Given(kc) = s.mud.clinging else {
+        panic!("the default clinging constant is given");
+    };
+    let tau_g = s.mud.gel_strength_pa;
     let sections = annular_sections(&s);
     let slot = |v: f64| -> (f64, f64) {
         sections.iter().fold((0.0, 0.0), |(p, f), a| {

@@ -2,6 +2,7 @@
 //! published values. docs/validation.md lists each check with its expected and obtained
 //! numbers.
 
+use tripsim::rheology::Rheology;
 use tripsim::scenario::{HoistInput, Scenario, SolverSettings};
 use tripsim::simulation::{simulate, simulate_model, RunOptions, Simulation};
 use tripsim::two_mass::{State, TwoMass};
@@ -24,8 +25,10 @@ fn conservative(mut s: Scenario) -> Scenario {
     s.rig.guide_normal_force_n = 0.0;
     s.friction.static_coefficient = 0.0;
     s.friction.kinetic_coefficient = 0.0;
-    s.mud.plastic_viscosity_pa_s = 0.0;
-    s.mud.yield_point_pa = 0.0;
+    s.mud.rheology = Rheology::Bingham {
+        plastic_viscosity_pa_s: 0.0,
+        yield_point_pa: 0.0,
+    };
     s.mud.gel_strength_pa = 0.0;
     s.rig.line.damping_ratio = 0.0;
     s

@@ -2,6 +2,7 @@
 //! body does not creep, and dissipation is never negative.
 
 use proptest::prelude::*;
+use tripsim::rheology::Rheology;
 use tripsim::scenario::{HoistInput, Scenario};
 use tripsim::simulation::simulate;
 
@@ -77,8 +78,10 @@ fn scenario(c: &Case) -> Scenario {
     s.friction.static_coefficient = c.mu_s;
     s.friction.kinetic_coefficient = c.mu_s * c.kinetic_ratio;
     s.mud.gel_strength_pa = c.gel;
-    s.mud.yield_point_pa = c.yield_point;
-    s.mud.plastic_viscosity_pa_s = c.pv;
+    s.mud.rheology = Rheology::Bingham {
+        plastic_viscosity_pa_s: c.pv,
+        yield_point_pa: c.yield_point,
+    };
     s.damping.loss_factor = c.eta;
     s.damping.viscous_coefficient_n_s_m = c.viscous;
     s.rig.guide_normal_force_n = c.guide_normal;

@@ -6,6 +6,8 @@
 pub mod raw;
 mod validate;
 
+use crate::rheology::{FannReadings, FlowModel, Rheology};
+use crate::swab::{Clinging, PipeEnd, SwabSettings};
 use serde::Serialize;
 use std::fmt;
 
@@ -81,6 +83,19 @@ pub struct Well {
     pub casing_shoe_depth_m: f64,
     /// Hole inclination from vertical (straight hole).
     pub inclination_rad: f64,
+    /// Pore pressure at the bit, as an equivalent mud weight.
+    pub pore_pressure_emw_kg_m3: Option<f64>,
+    /// Fracture pressure at the bit, as an equivalent mud weight.
+    pub fracture_pressure_emw_kg_m3: Option<f64>,
+    /// Margin kept inside the pore-fracture window, as an equivalent mud weight.
+    pub trip_margin_kg_m3: f64,
+}
+
+impl Well {
+    /// True vertical depth of a point at measured depth `md` (straight hole).
+    pub fn true_vertical_depth_m(&self, measured_depth_m: f64) -> f64 {
+        measured_depth_m * self.inclination_rad.cos()
+    }
 }
 
 /// The drill string: drill pipe from the surface down to the BHA, then BHA sections.
@@ -92,6 +107,8 @@ pub struct DrillString {
     pub youngs_modulus_pa: f64,
     /// Drill-pipe mass per length in air including tool joints ("adjusted weight").
     pub pipe_mass_per_length_kg_m: f64,
+    /// The string's lower end: closed (float valve) or open.
+    pub end: PipeEnd,
     /// BHA sections from the top of the BHA down to the bit.
     pub bha: Vec<BhaSection>,
 }
@@ -107,16 +124,36 @@ pub struct BhaSection {
     pub mass_kg: f64,
 }
 
-/// Drilling mud: density and Bingham-plastic rheology, gel strength, clinging constant.
+/// Drilling mud: density, rheology, gel strength and how surge/swab is computed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Mud {
     pub density_kg_m3: f64,
-    pub plastic_viscosity_pa_s: f64,
-    pub yield_point_pa: f64,
+    pub rheology: Rheology,
+    /// The Fann 35 readings the rheology was fitted to, if it was.
+    pub fann: Option<FannReadings>,
     /// Gel strength the mud has built while the string was at rest.
     pub gel_strength_pa: f64,
     /// Mud clinging constant K_c of the swab/surge velocity (Burkhardt 1961).
-    pub clinging_constant: f64,
+    pub clinging: Clinging,
+    /// Friction-factor model of the annular and pipe flow.
+    pub flow_model: FlowModel,
+    /// Speed of sound in the mud.
+    pub sound_speed_m_s: f64,
+}
+
+impl Mud {
+    /// The settings of the swab/surge model for this mud and a string end.
+    pub fn swab_settings(&self, end: PipeEnd) -> SwabSettings {
+        SwabSettings {
+            rheology: self.rheology,
+            density_kg_m3: self.density_kg_m3,
+            gel_strength_pa: self.gel_strength_pa,
+            end,
+            clinging: self.clinging,
+            flow_model: self.flow_model,
+            sound_speed_m_s: self.sound_speed_m_s,
+        }
+    }
 }
 
 /// Rig: masses on the mobile platform, guide rails and drilling line.

@@ -13,11 +13,12 @@ pub enum Quantity {
     Text(String),
 }
 
-/// A loss factor: a number, or a material name of the paper's Table 1.
+/// A number, or a name: a loss factor or a material of the paper's Table 1; a clinging
+/// constant or "computed".
 #[derive(Clone, Debug, PartialEq)]
-pub enum LossFactor {
+pub enum NumberOrName {
     Number(f64),
-    Material(String),
+    Name(String),
 }
 
 /// Visitor for "a number or a string" values. Written by hand rather than
@@ -58,12 +59,12 @@ impl<'de> Deserialize<'de> for Quantity {
     }
 }
 
-impl<'de> Deserialize<'de> for LossFactor {
+impl<'de> Deserialize<'de> for NumberOrName {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         d.deserialize_any(NumberOrText {
             expecting: "a number or a material name, e.g. \"general_steel\"",
-            number: LossFactor::Number,
-            text: LossFactor::Material,
+            number: NumberOrName::Number,
+            text: NumberOrName::Name,
         })
     }
 }
@@ -89,6 +90,12 @@ pub struct RawWell {
     pub casing_inner_diameter: Option<Quantity>,
     pub casing_shoe_depth: Option<Quantity>,
     pub inclination: Option<Quantity>,
+    /// Pore pressure at the bit as an equivalent mud weight, e.g. "9.6 ppg".
+    pub pore_pressure: Option<Quantity>,
+    /// Fracture pressure at the bit as an equivalent mud weight.
+    pub fracture_pressure: Option<Quantity>,
+    /// Safety margin kept inside the pore-fracture window, as an equivalent mud weight.
+    pub trip_margin: Option<Quantity>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -102,6 +109,8 @@ pub struct RawString {
     pub adjusted_weight: Option<Quantity>,
     /// Adjusted mass / plain-body mass; excludes `adjusted_weight`.
     pub tool_joint_factor: Option<f64>,
+    /// "closed" (default: float valve) or "open".
+    pub end: Option<String>,
     #[serde(default)]
     pub bha: Vec<RawBhaSection>,
 }
@@ -120,10 +129,39 @@ pub struct RawBhaSection {
 #[serde(deny_unknown_fields)]
 pub struct RawMud {
     pub density: Quantity,
-    pub plastic_viscosity: Quantity,
-    pub yield_point: Quantity,
+    /// "newtonian", "bingham" (default), "power-law" or "herschel-bulkley".
+    pub rheology: Option<String>,
+    /// Newtonian viscosity.
+    pub viscosity: Option<Quantity>,
+    pub plastic_viscosity: Option<Quantity>,
+    pub yield_point: Option<Quantity>,
+    /// Power-law and Herschel-Bulkley flow index n.
+    pub flow_index: Option<f64>,
+    /// Power-law and Herschel-Bulkley consistency K, e.g. "0.522 lbf s^n/100ft2".
+    pub consistency: Option<Quantity>,
+    /// Herschel-Bulkley yield stress.
+    pub yield_stress: Option<Quantity>,
+    /// Fann 35 dial readings; the rheology's parameters are fitted to them.
+    pub fann: Option<RawFann>,
     pub gel_strength: Quantity,
-    pub clinging_constant: f64,
+    /// A number, or "computed" (from the annular geometry and flow regime).
+    pub clinging_constant: NumberOrName,
+    /// "api-rp-13d" (default) or "laminar".
+    pub flow_model: Option<String>,
+    /// Speed of sound in the mud (bounds the inertial surge pressure).
+    pub sound_speed: Option<Quantity>,
+}
+
+/// Fann 35 viscometer dial readings (degrees) at 600, 300, 200, 100, 6 and 3 rpm.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFann {
+    pub r600: f64,
+    pub r300: f64,
+    pub r200: f64,
+    pub r100: f64,
+    pub r6: f64,
+    pub r3: f64,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -160,7 +198,7 @@ pub struct RawFriction {
 #[serde(deny_unknown_fields)]
 pub struct RawDamping {
     pub viscous_coefficient: Quantity,
-    pub loss_factor: LossFactor,
+    pub loss_factor: NumberOrName,
 }
 
 #[derive(Clone, Debug, Deserialize)]

@@ -2,9 +2,11 @@
 //!
 //! Every check names the key path and says what is wrong, before any simulation runs.
 
-use super::raw::{LossFactor, Quantity, RawScenario};
+use super::raw::{NumberOrName, Quantity, RawMud, RawScenario};
 use super::*;
 use crate::damping::LossFactorMaterial;
+use crate::rheology::{fit, FannReadings, FlowModel, Rheology, RheologyKind};
+use crate::swab::{Clinging, PipeEnd, DEFAULT_SOUND_SPEED_M_S};
 use crate::units::{parse_quantity, Dimension};
 
 /// Convert a raw value to SI, naming the key on failure.
@@ -146,12 +148,40 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
             "inclination must lie between 0 and 90 deg",
         ));
     }
+    let emw = |key: &str, q: &Option<Quantity>| -> Result<Option<f64>, ScenarioError> {
+        match q {
+            Some(q) => Ok(Some(positive(
+                key,
+                si(key, q, Dimension::Density)?,
+                "equivalent mud weight",
+            )?)),
+            None => Ok(None),
+        }
+    };
+    let pore_pressure_emw_kg_m3 = emw("well.pore_pressure", &w.pore_pressure)?;
+    let fracture_pressure_emw_kg_m3 = emw("well.fracture_pressure", &w.fracture_pressure)?;
+    if let (Some(p), Some(f)) = (pore_pressure_emw_kg_m3, fracture_pressure_emw_kg_m3) {
+        if f <= p {
+            return Err(ScenarioError::new(
+                "well.fracture_pressure",
+                format!("fracture pressure {f:.1} kg/m3 EMW must exceed the pore pressure {p:.1} kg/m3 EMW"),
+            ));
+        }
+    }
+    let trip_margin_kg_m3 = non_negative(
+        "well.trip_margin",
+        opt_si("well.trip_margin", &w.trip_margin, Dimension::Density, 0.0)?,
+        "trip margin",
+    )?;
     let well = Well {
         depth_m,
         hole_diameter_m,
         casing_inner_diameter_m,
         casing_shoe_depth_m,
         inclination_rad,
+        pore_pressure_emw_kg_m3,
+        fracture_pressure_emw_kg_m3,
+        trip_margin_kg_m3,
     };
 
     // String.
@@ -313,6 +343,16 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
         steel_density_kg_m3: steel_density,
         youngs_modulus_pa: modulus,
         pipe_mass_per_length_kg_m,
+        end: match s.end.as_deref().unwrap_or("closed") {
+            "closed" => PipeEnd::Closed,
+            "open" => PipeEnd::Open,
+            other => {
+                return Err(ScenarioError::new(
+                    "string.end",
+                    format!("unknown string end \"{other}\"; expected \"closed\" or \"open\""),
+                ))
+            }
+        },
         bha,
     };
 
@@ -329,38 +369,7 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
             format!("mud density {density} kg/m3 must be below the steel density {steel_density} kg/m3 (the string would float)"),
         ));
     }
-    let mud = Mud {
-        density_kg_m3: density,
-        plastic_viscosity_pa_s: non_negative(
-            "mud.plastic_viscosity",
-            si(
-                "mud.plastic_viscosity",
-                &m.plastic_viscosity,
-                Dimension::Viscosity,
-            )?,
-            "plastic viscosity",
-        )?,
-        yield_point_pa: non_negative(
-            "mud.yield_point",
-            si("mud.yield_point", &m.yield_point, Dimension::Pressure)?,
-            "yield point",
-        )?,
-        gel_strength_pa: non_negative(
-            "mud.gel_strength",
-            si("mud.gel_strength", &m.gel_strength, Dimension::Pressure)?,
-            "gel strength",
-        )?,
-        clinging_constant: {
-            let k = finite("mud.clinging_constant", m.clinging_constant)?;
-            if !(0.0..=1.0).contains(&k) {
-                return Err(ScenarioError::new(
-                    "mud.clinging_constant",
-                    format!("the clinging constant must lie in [0, 1], got {k}"),
-                ));
-            }
-            k
-        },
-    };
+    let mud = validate_mud(m, density)?;
 
     // Rig.
     let r = &raw.rig;
@@ -496,7 +505,7 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
     // Damping.
     let d = &raw.damping;
     let (loss_factor, loss_factor_source) = match &d.loss_factor {
-        LossFactor::Number(v) => {
+        NumberOrName::Number(v) => {
             let v = non_negative("damping.loss_factor", *v, "loss factor")?;
             if v >= 1.0 {
                 return Err(ScenarioError::new(
@@ -506,7 +515,7 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
             }
             (v, "given".to_string())
         }
-        LossFactor::Material(name) => match LossFactorMaterial::from_name(name) {
+        NumberOrName::Name(name) => match LossFactorMaterial::from_name(name) {
             Some(mat) => (mat.loss_factor(), mat.name().to_string()),
             None => {
                 return Err(ScenarioError::new(
@@ -835,4 +844,228 @@ pub fn apply_override(table: &mut toml::Table, spec: &str) -> Result<(), Scenari
         }
     }
     Ok(())
+}
+
+/// A consistency K with a unit such as "0.522 lbf s^n/100ft2" or "1.2 Pa s^n": the
+/// "s^n" factor is the same in every unit system, so the rest is read as a stress.
+fn consistency(key: &str, q: &Quantity) -> Result<f64, ScenarioError> {
+    match q {
+        Quantity::Number(v) => finite(key, *v),
+        Quantity::Text(t) => {
+            let stripped = t.replace("s^n", " ").replace("·", " ");
+            let stripped = stripped.split_whitespace().collect::<Vec<_>>().join(" ");
+            let stripped = stripped.replace(" /", "/");
+            si(key, &Quantity::Text(stripped), Dimension::Pressure)
+        }
+    }
+}
+
+/// The mud table: density (checked by the caller), rheology by parameters or Fann
+/// readings, gel, clinging, flow model and sound speed.
+fn validate_mud(m: &RawMud, density: f64) -> Result<Mud, ScenarioError> {
+    let kind = match m.rheology.as_deref().unwrap_or("bingham") {
+        "newtonian" => RheologyKind::Newtonian,
+        "bingham" => RheologyKind::Bingham,
+        "power-law" => RheologyKind::PowerLaw,
+        "herschel-bulkley" => RheologyKind::HerschelBulkley,
+        other => {
+            return Err(ScenarioError::new(
+                "mud.rheology",
+                format!("unknown rheology \"{other}\"; expected \"newtonian\", \"bingham\", \"power-law\" or \"herschel-bulkley\""),
+            ))
+        }
+    };
+    // Which parameter keys each model takes.
+    let params: [(&str, bool, bool); 6] = [
+        (
+            "viscosity",
+            m.viscosity.is_some(),
+            kind == RheologyKind::Newtonian,
+        ),
+        (
+            "plastic_viscosity",
+            m.plastic_viscosity.is_some(),
+            kind == RheologyKind::Bingham,
+        ),
+        (
+            "yield_point",
+            m.yield_point.is_some(),
+            kind == RheologyKind::Bingham,
+        ),
+        (
+            "flow_index",
+            m.flow_index.is_some(),
+            matches!(kind, RheologyKind::PowerLaw | RheologyKind::HerschelBulkley),
+        ),
+        (
+            "consistency",
+            m.consistency.is_some(),
+            matches!(kind, RheologyKind::PowerLaw | RheologyKind::HerschelBulkley),
+        ),
+        (
+            "yield_stress",
+            m.yield_stress.is_some(),
+            kind == RheologyKind::HerschelBulkley,
+        ),
+    ];
+    let model_name = m.rheology.as_deref().unwrap_or("bingham");
+    for (name, given, used) in params {
+        if given && !used {
+            return Err(ScenarioError::new(
+                format!("mud.{name}"),
+                format!("not a parameter of the {model_name} rheology"),
+            ));
+        }
+        if given && m.fann.is_some() {
+            return Err(ScenarioError::new(
+                format!("mud.{name}"),
+                "give either the rheology's parameters or mud.fann readings, not both",
+            ));
+        }
+        if used && !given && m.fann.is_none() {
+            return Err(ScenarioError::new(
+                format!("mud.{name}"),
+                format!("missing: the {model_name} rheology needs it (or give mud.fann readings)"),
+            ));
+        }
+    }
+    let (rheology, fann) = match &m.fann {
+        Some(f) => {
+            let readings = FannReadings {
+                r600: f.r600,
+                r300: f.r300,
+                r200: f.r200,
+                r100: f.r100,
+                r6: f.r6,
+                r3: f.r3,
+            };
+            let r = fit(kind, &readings).map_err(|e| ScenarioError::new("mud.fann", e))?;
+            (r, Some(readings))
+        }
+        None => {
+            let nonneg = |key: &str,
+                          q: &Option<Quantity>,
+                          dim: Dimension,
+                          what: &str|
+             -> Result<f64, ScenarioError> {
+                let key = format!("mud.{key}");
+                non_negative(
+                    &key,
+                    si(&key, q.as_ref().expect("checked above"), dim)?,
+                    what,
+                )
+            };
+            let index = |v: Option<f64>| -> Result<f64, ScenarioError> {
+                let n = finite("mud.flow_index", v.expect("checked above"))?;
+                if n > 0.0 && n <= 2.0 {
+                    Ok(n)
+                } else {
+                    Err(ScenarioError::new(
+                        "mud.flow_index",
+                        format!("flow index n must lie in (0, 2], got {n}"),
+                    ))
+                }
+            };
+            let k = |q: &Option<Quantity>| -> Result<f64, ScenarioError> {
+                positive(
+                    "mud.consistency",
+                    consistency("mud.consistency", q.as_ref().expect("checked above"))?,
+                    "consistency",
+                )
+            };
+            let r = match kind {
+                RheologyKind::Newtonian => Rheology::Newtonian {
+                    viscosity_pa_s: positive(
+                        "mud.viscosity",
+                        nonneg("viscosity", &m.viscosity, Dimension::Viscosity, "viscosity")?,
+                        "viscosity",
+                    )?,
+                },
+                RheologyKind::Bingham => Rheology::Bingham {
+                    plastic_viscosity_pa_s: nonneg(
+                        "plastic_viscosity",
+                        &m.plastic_viscosity,
+                        Dimension::Viscosity,
+                        "plastic viscosity",
+                    )?,
+                    yield_point_pa: nonneg(
+                        "yield_point",
+                        &m.yield_point,
+                        Dimension::Pressure,
+                        "yield point",
+                    )?,
+                },
+                RheologyKind::PowerLaw => Rheology::PowerLaw {
+                    flow_index: index(m.flow_index)?,
+                    consistency_pa_sn: k(&m.consistency)?,
+                },
+                RheologyKind::HerschelBulkley => Rheology::HerschelBulkley {
+                    yield_stress_pa: nonneg(
+                        "yield_stress",
+                        &m.yield_stress,
+                        Dimension::Pressure,
+                        "yield stress",
+                    )?,
+                    flow_index: index(m.flow_index)?,
+                    consistency_pa_sn: k(&m.consistency)?,
+                },
+            };
+            (r, None)
+        }
+    };
+    rheology
+        .validate()
+        .map_err(|e| ScenarioError::new("mud.rheology", e))?;
+    let clinging = match &m.clinging_constant {
+        NumberOrName::Number(k) => {
+            let k = finite("mud.clinging_constant", *k)?;
+            if !(0.0..=1.0).contains(&k) {
+                return Err(ScenarioError::new(
+                    "mud.clinging_constant",
+                    format!("the clinging constant must lie in [0, 1], got {k}"),
+                ));
+            }
+            Clinging::Given(k)
+        }
+        NumberOrName::Name(n) if n == "computed" => Clinging::Computed,
+        NumberOrName::Name(n) => {
+            return Err(ScenarioError::new(
+                "mud.clinging_constant",
+                format!("expected a number in [0, 1] or \"computed\", got \"{n}\""),
+            ))
+        }
+    };
+    let flow_model = match m.flow_model.as_deref().unwrap_or("api-rp-13d") {
+        "api-rp-13d" => FlowModel::ApiRp13d,
+        "laminar" => FlowModel::LaminarOnly,
+        other => {
+            return Err(ScenarioError::new(
+                "mud.flow_model",
+                format!("unknown flow model \"{other}\"; expected \"api-rp-13d\" or \"laminar\""),
+            ))
+        }
+    };
+    let sound_speed_m_s = positive(
+        "mud.sound_speed",
+        opt_si(
+            "mud.sound_speed",
+            &m.sound_speed,
+            Dimension::Speed,
+            DEFAULT_SOUND_SPEED_M_S,
+        )?,
+        "sound speed",
+    )?;
+    Ok(Mud {
+        density_kg_m3: density,
+        rheology,
+        fann,
+        gel_strength_pa: non_negative(
+            "mud.gel_strength",
+            si("mud.gel_strength", &m.gel_strength, Dimension::Pressure)?,
+            "gel strength",
+        )?,
+        clinging,
+        flow_model,
+        sound_speed_m_s,
+    })
 }
