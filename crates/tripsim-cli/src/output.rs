@@ -12,7 +12,7 @@ use tripsim::simulation::Simulation;
 use tripsim::two_mass::ModelReport;
 
 /// Columns of trace.csv, in order.
-pub const TRACE_COLUMNS: [&str; 18] = [
+pub const TRACE_COLUMNS: [&str; 21] = [
     "t_s",
     "x_m",
     "y_m",
@@ -27,6 +27,9 @@ pub const TRACE_COLUMNS: [&str; 18] = [
     "bha_friction_N",
     "mud_force_N",
     "swab_pressure_Pa",
+    "inertial_pressure_Pa",
+    "bottom_hole_pressure_Pa",
+    "emw_kg_m3",
     "block_command_m",
     "top_stuck",
     "bha_stuck",
@@ -130,6 +133,9 @@ fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
             tr.bha_friction_n[i],
             tr.mud_force_n[i],
             tr.swab_pressure_pa[i],
+            tr.inertial_pressure_pa[i],
+            tr.bottom_hole_pressure_pa[i],
+            tr.equivalent_mud_weight_kg_m3[i],
             tr.block_command_m[i],
         ];
         let mut rec: Vec<String> = nums.iter().map(|&v| number(v)).collect();

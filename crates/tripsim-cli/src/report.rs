@@ -209,6 +209,17 @@ pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f6
     );
     row(
         &mut s,
+        "bottom-hole pressure min / max",
+        format!(
+            "{:.1} / {:.1} kPa (EMW {:.1} / {:.1} kg/m3)",
+            m.min_bottom_hole_pressure_pa / 1e3,
+            m.max_bottom_hole_pressure_pa / 1e3,
+            m.min_equivalent_mud_weight_kg_m3,
+            m.max_equivalent_mud_weight_kg_m3
+        ),
+    );
+    row(
+        &mut s,
         "max surge pressure",
         format!("{:.1} kPa", m.max_surge_pressure_pa / 1e3),
     );

@@ -60,8 +60,14 @@ pub struct Trace {
     pub bha_friction_n: Vec<f64>,
     /// Mud resistance on the string (gel or yield stress plus swab/surge drag), up positive.
     pub mud_force_n: Vec<f64>,
-    /// Swab (negative) or surge (positive) pressure change at the bit.
+    /// Frictional swab (negative) or surge (positive) pressure change at the bit.
     pub swab_pressure_pa: Vec<f64>,
+    /// Pressure change at the bit from accelerating the mud (Burkhardt; water-hammer bound).
+    pub inertial_pressure_pa: Vec<f64>,
+    /// Hydrostatic plus swab/surge plus inertial pressure at the bit.
+    pub bottom_hole_pressure_pa: Vec<f64>,
+    /// The bottom-hole pressure as an equivalent mud weight.
+    pub equivalent_mud_weight_kg_m3: Vec<f64>,
     /// Commanded block travel (zero under a prescribed force).
     pub block_command_m: Vec<f64>,
     pub top_stuck: Vec<bool>,
@@ -91,10 +97,14 @@ pub struct Summary {
     pub bha_breakaway_time_s: Option<f64>,
     /// First time the platform moves.
     pub top_breakaway_time_s: Option<f64>,
-    /// Largest pressure reduction at the bit (positive number).
+    /// Largest pressure reduction at the bit, friction plus inertia (positive number).
     pub max_swab_pressure_pa: f64,
-    /// Largest pressure increase at the bit.
+    /// Largest pressure increase at the bit, friction plus inertia.
     pub max_surge_pressure_pa: f64,
+    pub min_bottom_hole_pressure_pa: f64,
+    pub max_bottom_hole_pressure_pa: f64,
+    pub min_equivalent_mud_weight_kg_m3: f64,
+    pub max_equivalent_mud_weight_kg_m3: f64,
     pub peak_top_acceleration_m_s2: f64,
     pub peak_bha_acceleration_m_s2: f64,
     pub peak_top_speed_m_s: f64,
@@ -245,6 +255,9 @@ pub fn simulate_model(
         &mut trace.bha_friction_n,
         &mut trace.mud_force_n,
         &mut trace.swab_pressure_pa,
+        &mut trace.inertial_pressure_pa,
+        &mut trace.bottom_hole_pressure_pa,
+        &mut trace.equivalent_mud_weight_kg_m3,
         &mut trace.block_command_m,
     ] {
         v.reserve(reserve);
@@ -260,6 +273,10 @@ pub fn simulate_model(
         top_breakaway_time_s: None,
         max_swab_pressure_pa: 0.0,
         max_surge_pressure_pa: 0.0,
+        min_bottom_hole_pressure_pa: f64::INFINITY,
+        max_bottom_hole_pressure_pa: f64::NEG_INFINITY,
+        min_equivalent_mud_weight_kg_m3: f64::INFINITY,
+        max_equivalent_mud_weight_kg_m3: f64::NEG_INFINITY,
         peak_top_acceleration_m_s2: 0.0,
         peak_bha_acceleration_m_s2: 0.0,
         peak_top_speed_m_s: 0.0,
@@ -307,18 +324,20 @@ pub fn simulate_model(
                     (i.ry * share, i.ry * (1.0 - share) + i.mud_viscous_n)
                 }
             };
-            let p = if mode.bottom.is_stuck() {
-                0.0
-            } else {
-                model.swab.pressure_pa(s.vy)
-            };
+            let (p, p_inertia, bhp) =
+                model.bottom_hole_pressure_pa(s.y, s.vy, i.ay, mode.bottom.is_stuck());
+            let emw = model.equivalent_mud_weight(bhp, s.y);
             if i.hook_n > ps.peak_hook_load_n {
                 ps.peak_hook_load_n = i.hook_n;
                 ps.peak_hook_load_time_s = t;
             }
             ps.min_hook_load_n = ps.min_hook_load_n.min(i.hook_n);
-            ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-p);
-            ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p);
+            ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-(p + p_inertia));
+            ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p + p_inertia);
+            ps.min_bottom_hole_pressure_pa = ps.min_bottom_hole_pressure_pa.min(bhp);
+            ps.max_bottom_hole_pressure_pa = ps.max_bottom_hole_pressure_pa.max(bhp);
+            ps.min_equivalent_mud_weight_kg_m3 = ps.min_equivalent_mud_weight_kg_m3.min(emw);
+            ps.max_equivalent_mud_weight_kg_m3 = ps.max_equivalent_mud_weight_kg_m3.max(emw);
             ps.peak_top_acceleration_m_s2 = ps.peak_top_acceleration_m_s2.max(i.ax.abs());
             ps.peak_bha_acceleration_m_s2 = ps.peak_bha_acceleration_m_s2.max(i.ay.abs());
             ps.peak_top_speed_m_s = ps.peak_top_speed_m_s.max(s.vx.abs());
@@ -341,6 +360,9 @@ pub fn simulate_model(
                 tr.bha_friction_n.push(wall);
                 tr.mud_force_n.push(mud);
                 tr.swab_pressure_pa.push(p);
+                tr.inertial_pressure_pa.push(p_inertia);
+                tr.bottom_hole_pressure_pa.push(bhp);
+                tr.equivalent_mud_weight_kg_m3.push(emw);
                 tr.block_command_m.push(model.hoist.command_m(t));
                 tr.top_stuck.push(mode.top.is_stuck());
                 tr.bha_stuck.push(mode.bottom.is_stuck());
@@ -382,6 +404,7 @@ pub fn simulate_model(
     let max_events = 200_000usize;
     let h_min_rel = 1e-13;
 
+    let mut g_start: Option<[Option<f64>; 2]> = None;
     while t < t_end {
         while next_bp < breakpoints.len() && breakpoints[next_bp] <= t * (1.0 + 1e-15) {
             next_bp += 1;
@@ -411,7 +434,12 @@ pub fn simulate_model(
         summary.steps_accepted += 1;
         let t1 = if hit_stop { t_stop } else { t + h_try };
         // Switching events within the step.
-        let g0 = events_of(t, &y, &mode);
+        // The switching functions at the step's start are those at the last step's end,
+        // unless the mode changed there.
+        let g0 = match g_start {
+            Some(g) => g,
+            None => events_of(t, &y, &mode),
+        };
         let g1 = events_of(t1, &a.y1, &mode);
         let mut event: Option<(f64, usize)> = None;
         for b in 0..2 {
@@ -441,7 +469,10 @@ pub fn simulate_model(
             record(&mut summary, Some(&mut trace), to, &yo, &mode);
             out_k += 1;
         }
-        record(&mut summary, None, t_new, &y_new, &mode);
+        if event.is_some() {
+            // The switching instant itself, for the peaks (output rows cover the rest).
+            record(&mut summary, None, t_new, &y_new, &mode);
+        }
         // A body that was at rest and now moves (a frictionless one has no start event).
         if summary.top_breakaway_time_s.is_none() && y_new[2] != 0.0 {
             summary.top_breakaway_time_s = Some(t);
@@ -490,9 +521,11 @@ pub fn simulate_model(
                 mode.bottom = bottom;
                 f = rhs_for(mode);
                 f(t, &y, &mut k1);
+                g_start = None;
                 h = h_try.min(h_max);
             }
             None => {
+                g_start = Some(g1);
                 k1 = a.k7;
                 h = h_try * step_factor(a.error);
             }

@@ -92,6 +92,10 @@ pub struct TwoMass {
     pub wall: CoulombContact,
     pub swab: SwabModel,
     pub hoist: Hoist,
+    /// Hydrostatics at the bit: mud density, bit depth at rest, cos(inclination).
+    pub mud_density_kg_m3: f64,
+    pub bit_depth_m: f64,
+    pub cos_inclination: f64,
 }
 
 impl TwoMass {
@@ -176,6 +180,9 @@ impl TwoMass {
             ),
             swab,
             hoist,
+            mud_density_kg_m3: s.mud.density_kg_m3,
+            bit_depth_m: s.well.depth_m,
+            cos_inclination: s.well.inclination_rad.cos(),
         }
     }
 
@@ -315,6 +322,29 @@ impl TwoMass {
             };
             (ok(a, s.vx, i.rx, i.ax, &self.guide) && ok(b, s.vy, i.ry, i.ay, bha)).then_some((a, b))
         })
+    }
+
+    /// Pressure at the bit with the BHA displaced by `y` (up positive), moving at `v` and
+    /// accelerating at `a`: hydrostatic rho g TVD plus the frictional swab/surge pressure
+    /// (zero while `stuck`) and the inertial pressure of the accelerating mud. Returns
+    /// (frictional, inertial, total) in Pa.
+    pub fn bottom_hole_pressure_pa(&self, y: f64, v: f64, a: f64, stuck: bool) -> (f64, f64, f64) {
+        let tvd = (self.bit_depth_m - y) * self.cos_inclination;
+        let hydrostatic = self.mud_density_kg_m3 * crate::GRAVITY_M_S2 * tvd;
+        let (friction, inertia) = if stuck {
+            (0.0, 0.0)
+        } else {
+            (
+                self.swab.pressure_pa(v),
+                self.swab.inertial_pressure_pa(v, a),
+            )
+        };
+        (friction, inertia, hydrostatic + friction + inertia)
+    }
+
+    /// Equivalent mud weight of a bottom-hole pressure with the BHA displaced by `y`.
+    pub fn equivalent_mud_weight(&self, pressure_pa: f64, y: f64) -> f64 {
+        pressure_pa / (crate::GRAVITY_M_S2 * (self.bit_depth_m - y) * self.cos_inclination)
     }
 
     /// Kinetic energy 1/2 v^T M v.
