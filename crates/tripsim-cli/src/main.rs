@@ -39,6 +39,34 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Steady surge or swab pressure of the string at one pipe speed, per annular section.
+    Swab {
+        #[command(flatten)]
+        input: Input,
+        /// Pipe speed, a number in m/s or with a unit, e.g. "90 ft/min".
+        #[arg(long)]
+        speed: String,
+        /// out: pulling out of the hole (swab); in: running in (surge).
+        #[arg(long, value_enum, default_value_t = Direction::Out)]
+        direction: Direction,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Highest pulling and running speed at each bit depth inside the pore-fracture window.
+    Envelope {
+        #[command(flatten)]
+        input: Input,
+        /// Bit-depth step, a number in m or with a unit, e.g. "100 ft".
+        #[arg(long, default_value = "30 m")]
+        step: String,
+        /// Output directory for envelope.csv, envelope.png and envelope.svg.
+        #[arg(long, default_value = "out-envelope")]
+        out: PathBuf,
+        /// Print the envelope as JSON (the files are written as well).
+        #[arg(long)]
+        json: bool,
+    },
     /// Run a scenario and write trace.csv, summary.json and the plots.
     Run {
         #[command(flatten)]
@@ -47,6 +75,26 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Direction {
+    Out,
+    In,
+}
+
+/// Parse a command-line quantity (`--speed`, `--step`): SI number or number with a unit.
+fn quantity(flag: &str, text: &str, dim: tripsim::units::Dimension) -> Result<f64> {
+    let v = match text.trim().parse::<f64>() {
+        Ok(v) => v,
+        Err(_) => {
+            tripsim::units::parse_quantity(text, dim).map_err(|e| anyhow::anyhow!("{flag}: {e}"))?
+        }
+    };
+    if !(v.is_finite() && v > 0.0) {
+        anyhow::bail!("{flag}: must be a positive {}, got {text}", dim.name());
+    }
+    Ok(v)
 }
 
 #[derive(Args)]
@@ -80,6 +128,18 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Check { input, json } => check(&input, json),
         Command::Run { input, out } => run(&input, &out),
+        Command::Swab {
+            input,
+            speed,
+            direction,
+            json,
+        } => swab(&input, &speed, direction, json),
+        Command::Envelope {
+            input,
+            step,
+            out,
+            json,
+        } => envelope(&input, &step, &out, json),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -134,5 +194,39 @@ fn run(input: &Input, out: &std::path::Path) -> Result<()> {
         "wrote {}/ (trace.csv, summary.json, displacement, velocity, acceleration, tension .png/.svg)",
         out.display()
     );
+    Ok(())
+}
+
+fn swab(input: &Input, speed: &str, direction: Direction, json: bool) -> Result<()> {
+    let v = quantity("--speed", speed, tripsim::units::Dimension::Speed)?;
+    let (scenario, name) = input.load()?;
+    let signed = if direction == Direction::Out { v } else { -v };
+    let result = tripsim::trip_speeds::steady_swab(&scenario, signed);
+    if json {
+        let doc = output::unit_keys(serde_json::to_value(&result)?);
+        println!("{}", serde_json::to_string_pretty(&doc)?);
+    } else {
+        print!("{}", report::swab_table(&name, &result));
+    }
+    Ok(())
+}
+
+fn envelope(input: &Input, step: &str, out: &std::path::Path, json: bool) -> Result<()> {
+    let step_m = quantity("--step", step, tripsim::units::Dimension::Length)?;
+    let (scenario, name) = input.load()?;
+    output::check_target(out)?;
+    let env = tripsim::trip_speeds::envelope(&scenario, step_m)
+        .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
+    output::write_envelope(out, &env)?;
+    if json {
+        let doc = output::unit_keys(serde_json::to_value(&env)?);
+        println!("{}", serde_json::to_string_pretty(&doc)?);
+    } else {
+        print!("{}", report::envelope_table(&name, &env));
+        println!(
+            "wrote {}/ (envelope.csv, envelope.png, envelope.svg)",
+            out.display()
+        );
+    }
     Ok(())
 }

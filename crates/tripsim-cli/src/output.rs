@@ -60,6 +60,16 @@ pub fn write_run(
     model: &ModelReport,
     sim: &Simulation,
 ) -> Result<()> {
+    write_dir_atomically(out, |dir| {
+        write_trace(&dir.join("trace.csv"), sim)?;
+        write_summary(&dir.join("summary.json"), scenario, model, sim)?;
+        write_figures(dir, sim)
+    })
+}
+
+/// Write a directory's files with `fill` into a staging directory beside `out`, then swap
+/// it in for `out` as a whole: a failure leaves `out` as it was and nothing behind.
+pub fn write_dir_atomically(out: &Path, fill: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
     check_target(out)?;
     let parent = match out.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
@@ -80,9 +90,7 @@ pub fn write_run(
     };
     // Both temporary directories remove themselves when dropped, on every error path.
     let tmp = temp_dir(".tripsim-out-")?;
-    write_trace(&tmp.path().join("trace.csv"), sim)?;
-    write_summary(&tmp.path().join("summary.json"), scenario, model, sim)?;
-    write_figures(tmp.path(), sim)?;
+    fill(tmp.path())?;
     // Swap in the new results: the old ones go into a unique directory that is deleted
     // afterwards, or moved back if the new ones cannot take their place.
     let trash = temp_dir(".tripsim-old-")?;
@@ -109,6 +117,62 @@ pub fn write_run(
         );
     }
     Ok(())
+}
+
+/// envelope.csv, envelope.png and envelope.svg of a trip-speed envelope.
+pub fn write_envelope(out: &Path, env: &tripsim::trip_speeds::Envelope) -> Result<()> {
+    write_dir_atomically(out, |dir| {
+        let path = dir.join("envelope.csv");
+        let mut w = csv::Writer::from_path(&path)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        w.write_record([
+            "bit_depth_m",
+            "tvd_m",
+            "swab_allowance_Pa",
+            "surge_allowance_Pa",
+            "max_pull_speed_m_s",
+            "pull_limit",
+            "max_run_speed_m_s",
+            "run_limit",
+        ])?;
+        let limit = |l: tripsim::trip_speeds::Limit| {
+            serde_json::to_value(l)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string))
+                .unwrap_or_default()
+        };
+        for r in &env.rows {
+            w.write_record([
+                number(r.bit_depth_m),
+                number(r.true_vertical_depth_m),
+                number(r.swab_allowance_pa),
+                number(r.surge_allowance_pa),
+                number(r.max_pull_speed_m_s),
+                limit(r.pull_limit),
+                number(r.max_run_speed_m_s),
+                limit(r.run_limit),
+            ])?;
+        }
+        w.flush()?;
+        let depth: Vec<f64> = env.rows.iter().map(|r| r.bit_depth_m).collect();
+        let pull: Vec<f64> = env.rows.iter().map(|r| r.max_pull_speed_m_s).collect();
+        let run: Vec<f64> = env.rows.iter().map(|r| r.max_run_speed_m_s).collect();
+        write_figure(
+            dir,
+            &Figure {
+                file_stem: "envelope",
+                title: "Highest steady trip speed inside the pore-fracture window",
+                y_label: "pipe speed [m/s]",
+                x_label: "bit depth [m]",
+                x: &depth,
+                top: &pull,
+                bottom: &run,
+                top_label: "pulling out (swab vs pore pressure + margin)",
+                bottom_label: "running in (surge vs fracture pressure - margin)",
+                marker: None,
+            },
+        )
+    })
 }
 
 fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
@@ -150,7 +214,7 @@ fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
 
 /// Shortest text that reads back to the same f64; exponent form for very small or very
 /// large magnitudes (Rust's plain form would spell out every leading zero).
-fn number(v: f64) -> String {
+pub fn number(v: f64) -> String {
     let v = v + 0.0; // -0 -> 0
     let a = v.abs();
     if a != 0.0 && !(1e-5..1e15).contains(&a) {
@@ -227,7 +291,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             title: "Displacement from the static state: topdrive x(t) and BHA y(t)",
             y_label: "displacement [m]",
             x_label: TIME_AXIS,
-            time_s: &tr.t_s,
+            x: &tr.t_s,
             top: &tr.x_m,
             bottom: &tr.y_m,
             top_label: "top: topdrive x",
@@ -239,7 +303,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             title: "Velocity: topdrive and BHA",
             y_label: "velocity [m/s]",
             x_label: TIME_AXIS,
-            time_s: &tr.t_s,
+            x: &tr.t_s,
             top: &tr.vx_m_s,
             bottom: &tr.vy_m_s,
             top_label: "top: topdrive x'",
@@ -251,7 +315,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             title: "Acceleration: topdrive and BHA",
             y_label: "acceleration [m/s²]",
             x_label: TIME_AXIS,
-            time_s: &tr.t_s,
+            x: &tr.t_s,
             top: &tr.ax_m_s2,
             bottom: &tr.ay_m_s2,
             top_label: "top: topdrive x''",
@@ -263,7 +327,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             title: "Effective tension of the drill pipe at top and bottom",
             y_label: "tension [kN]",
             x_label: TIME_AXIS,
-            time_s: &tr.t_s,
+            x: &tr.t_s,
             top: &top_kn,
             bottom: &bottom_kn,
             top_label: "top of the pipe (below the topdrive)",

@@ -27,11 +27,11 @@ pub struct Figure<'a> {
     pub y_label: &'a str,
     /// X axis label including the unit: `TIME_AXIS` for time series.
     pub x_label: &'a str,
-    /// Sample times in seconds (non-decreasing).
-    pub time_s: &'a [f64],
-    /// Top (platform) series, same length as `time_s`.
+    /// X values (times in seconds for a time series), non-decreasing.
+    pub x: &'a [f64],
+    /// Top (platform) series, same length as `x`.
     pub top: &'a [f64],
-    /// Bottom (BHA) series, same length as `time_s`.
+    /// Bottom (BHA) series, same length as `x`.
     pub bottom: &'a [f64],
     /// Legend text of the top series, e.g. "top (platform) x".
     pub top_label: &'a str,
@@ -118,7 +118,7 @@ struct Prepared {
 
 impl Prepared {
     fn new(figure: &Figure) -> anyhow::Result<Self> {
-        let n = figure.time_s.len();
+        let n = figure.x.len();
         if n == 0 {
             bail!("empty time series");
         }
@@ -130,7 +130,7 @@ impl Prepared {
             );
         }
         for (name, series) in [
-            ("time", figure.time_s),
+            ("time", figure.x),
             ("top", figure.top),
             ("bottom", figure.bottom),
         ] {
@@ -138,12 +138,12 @@ impl Prepared {
                 bail!("non-finite {name} value {} at index {i}", series[i]);
             }
         }
-        if let Some(i) = figure.time_s.windows(2).position(|w| w[1] < w[0]) {
+        if let Some(i) = figure.x.windows(2).position(|w| w[1] < w[0]) {
             bail!("time is decreasing at index {}", i + 1);
         }
 
-        let mut t_min = figure.time_s[0];
-        let mut t_max = figure.time_s[n - 1];
+        let mut t_min = figure.x[0];
+        let mut t_max = figure.x[n - 1];
         if let Some((t, _)) = figure.marker {
             if !t.is_finite() {
                 bail!("non-finite marker time {t}");
@@ -520,8 +520,8 @@ fn render<DB: DrawingBackend>(
             .map_err(draw_err)?;
         let plot = chart.plotting_area().dim_in_pixel();
         let columns = plot.0.max(1) as usize;
-        let top = decimate(figure.time_s, figure.top, columns);
-        let bottom = decimate(figure.time_s, figure.bottom, columns);
+        let top = decimate(figure.x, figure.top, columns);
+        let bottom = decimate(figure.x, figure.bottom, columns);
 
         let (base_x, base_y) = chart.plotting_area().get_base_pixel();
         let to_px = |p: (f64, f64)| {
@@ -647,7 +647,7 @@ mod tests {
             title: "Displacement of topdrive and BHA",
             y_label: "displacement [m]",
             x_label: TIME_AXIS,
-            time_s: time,
+            x: time,
             top,
             bottom,
             top_label: "top (platform) x",

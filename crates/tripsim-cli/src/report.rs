@@ -308,3 +308,118 @@ impl Progress {
         }
     }
 }
+
+/// Per-section table of a steady surge/swab calculation.
+pub fn swab_table(name: &str, r: &tripsim::trip_speeds::SteadySwab) -> String {
+    use tripsim::units::{from_si, Dimension};
+    let ft_min = from_si(r.speed_m_s.abs(), "ft/min", Dimension::Speed).unwrap_or(f64::NAN);
+    let psi = |p: f64| from_si(p, "psi", Dimension::Pressure).unwrap_or(f64::NAN);
+    let ppg = from_si(r.equivalent_mud_weight_kg_m3, "ppg", Dimension::Density).unwrap_or(f64::NAN);
+    let mut s = String::new();
+    let _ =
+        writeln!(
+        s,
+        "tripsim swab: {name}\n{} at {:.3} m/s ({ft_min:.1} ft/min), bit at {:.1} m (TVD {:.1} m)",
+        if r.speed_m_s >= 0.0 { "pulling out (swab)" } else { "running in (surge)" },
+        r.speed_m_s.abs(),
+        r.bit_depth_m,
+        r.true_vertical_depth_m
+    );
+    let _ = writeln!(
+        s,
+        "  {:>15} {:>7} {:>7} {:>9} {:>6} {:>8} {:>8} {:>13} {:>10} {:>8}",
+        "depth [m]",
+        "Dp [in]",
+        "Dh [in]",
+        "v_m [m/s]",
+        "K_c",
+        "v_e [m/s]",
+        "Re",
+        "regime",
+        "dP [kPa]",
+        "dP [psi]"
+    );
+    for sec in &r.sections {
+        let _ = writeln!(
+            s,
+            "  {:>7.1}-{:<7.1} {:>7.3} {:>7.3} {:>9.4} {:>6.3} {:>8.4} {:>8.0} {:>13} {:>10.1} {:>8.1}",
+            sec.top_m,
+            sec.top_m + sec.length_m,
+            sec.pipe_od_m / 0.0254,
+            sec.hole_diameter_m / 0.0254,
+            sec.annular_velocity_m_s,
+            sec.clinging_constant,
+            sec.effective_velocity_m_s,
+            sec.reynolds,
+            format!("{:?}", sec.regime).to_lowercase(),
+            sec.pressure_change_pa / 1e3,
+            psi(sec.pressure_change_pa)
+        );
+    }
+    row(
+        &mut s,
+        "pressure change at the bit",
+        format!(
+            "{:.1} kPa ({:.1} psi)",
+            r.pressure_change_pa / 1e3,
+            psi(r.pressure_change_pa)
+        ),
+    );
+    row(
+        &mut s,
+        "hydrostatic pressure",
+        format!("{:.1} kPa", r.hydrostatic_pressure_pa / 1e3),
+    );
+    row(
+        &mut s,
+        "bottom-hole pressure",
+        format!(
+            "{:.1} kPa, EMW {:.1} kg/m3 ({ppg:.2} ppg)",
+            r.bottom_hole_pressure_pa / 1e3,
+            r.equivalent_mud_weight_kg_m3
+        ),
+    );
+    s
+}
+
+/// The trip-speed envelope as a table.
+pub fn envelope_table(name: &str, e: &tripsim::trip_speeds::Envelope) -> String {
+    use tripsim::trip_speeds::Limit;
+    use tripsim::units::{from_si, Dimension};
+    let ppg = |d: f64| from_si(d, "ppg", Dimension::Density).unwrap_or(f64::NAN);
+    let speed = |v: f64, l: Limit| match l {
+        Limit::Found => format!(
+            "{v:.3} m/s ({:.0} ft/min)",
+            from_si(v, "ft/min", Dimension::Speed).unwrap_or(f64::NAN)
+        ),
+        Limit::NoSafeSpeed => "no safe speed".to_string(),
+        Limit::Capped => format!(">= {v:.1} m/s"),
+    };
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "tripsim envelope: {name}\npore {:.1} kg/m3 ({:.2} ppg), fracture {:.1} kg/m3 ({:.2} ppg), trip margin {:.1} kg/m3 ({:.2} ppg) EMW",
+        e.pore_pressure_emw_kg_m3,
+        ppg(e.pore_pressure_emw_kg_m3),
+        e.fracture_pressure_emw_kg_m3,
+        ppg(e.fracture_pressure_emw_kg_m3),
+        e.trip_margin_kg_m3,
+        ppg(e.trip_margin_kg_m3)
+    );
+    let _ = writeln!(
+        s,
+        "  {:>12} {:>10} {:>26} {:>26}",
+        "bit depth [m]", "TVD [m]", "max pulling speed", "max running speed"
+    );
+    for r in &e.rows {
+        let _ = writeln!(
+            s,
+            "  {:>12.1} {:>10.1} {:>26} {:>26}",
+            r.bit_depth_m,
+            r.true_vertical_depth_m,
+            speed(r.max_pull_speed_m_s, r.pull_limit),
+            speed(r.max_run_speed_m_s, r.run_limit)
+        );
+    }
+    s
+}

@@ -30,6 +30,7 @@ pub mod rheology;
 pub mod scenario;
 pub mod simulation;
 pub mod swab;
+pub mod trip_speeds;
 pub mod two_mass;
 pub mod units;
 
