@@ -27,7 +27,7 @@ use serde::Serialize;
 
 /// A drilling mud's flow law (shear stress as a function of shear rate), SI.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(tag = "model", rename_all = "snake_case")]
+#[serde(tag = "model", rename_all = "kebab-case")]
 pub enum Rheology {
     /// tau = mu gamma.
     Newtonian { viscosity_pa_s: f64 },
@@ -51,7 +51,7 @@ pub enum Rheology {
 
 /// Which flow law to fit to viscometer readings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(rename_all = "kebab-case")]
 pub enum RheologyKind {
     Newtonian,
     Bingham,
@@ -276,9 +276,11 @@ impl FlowGeometry {
 pub enum FlowModel {
     /// API RP 13D (2010): laminar, transitional and turbulent friction factors blended.
     #[default]
+    #[serde(rename = "api-rp-13d")]
     ApiRp13d,
     /// Laminar flow at any Reynolds number: f = 16/Re, i.e. dp/dL = 4 tau_w/D (the pipe and
     /// slot laminar formulas of the textbook surge examples).
+    #[serde(rename = "laminar")]
     LaminarOnly,
 }
 
