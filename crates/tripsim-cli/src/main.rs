@@ -191,7 +191,7 @@ fn run(input: &Input, out: &std::path::Path) -> Result<()> {
         report::summary_table(&name, &sim.summary, elapsed, scenario.solver.duration_s)
     );
     println!(
-        "wrote {}/ (trace.csv, summary.json, displacement, velocity, acceleration, tension .png/.svg)",
+        "wrote {}/ (trace.csv, summary.json, displacement, velocity, acceleration, tension, pressure .png/.svg)",
         out.display()
     );
     Ok(())

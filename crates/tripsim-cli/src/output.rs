@@ -63,7 +63,8 @@ pub fn write_run(
     write_dir_atomically(out, |dir| {
         write_trace(&dir.join("trace.csv"), sim)?;
         write_summary(&dir.join("summary.json"), scenario, model, sim)?;
-        write_figures(dir, sim)
+        write_figures(dir, sim)?;
+        write_pressure_figure(dir, scenario, sim)
     })
 }
 
@@ -274,6 +275,47 @@ fn write_summary(
     std::fs::write(path, text + "\n")
         .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
+}
+
+/// Bottom-hole pressure over the run against the pore pressure plus the trip margin at the
+/// current bit depth (or the hydrostatic pressure when the scenario gives no pore pressure).
+fn write_pressure_figure(dir: &Path, scenario: &Scenario, sim: &Simulation) -> Result<()> {
+    let tr = &sim.trace;
+    let well = &scenario.well;
+    let (limit_emw, limit_label) = match well.pore_pressure_emw_kg_m3 {
+        Some(p) => (p + well.trip_margin_kg_m3, "pore pressure + trip margin"),
+        None => (
+            scenario.mud.density_kg_m3,
+            "hydrostatic (no pore pressure given)",
+        ),
+    };
+    let mpa = |p: f64| p / 1e6;
+    let bhp: Vec<f64> = tr.bottom_hole_pressure_pa.iter().map(|&p| mpa(p)).collect();
+    let limit: Vec<f64> = tr
+        .y_m
+        .iter()
+        .map(|&y| mpa(well.pressure_of_emw_pa(limit_emw, well.depth_m - y)))
+        .collect();
+    let marker = sim
+        .summary
+        .bha_breakaway_time_s
+        .map(|t| (t, "BHA breakaway"));
+    write_figure(
+        dir,
+        &Figure {
+            file_stem: "pressure",
+            title: "Bottom-hole pressure: hydrostatic + swab/surge + inertia",
+            y_label: "pressure at the bit [MPa]",
+            x_label: TIME_AXIS,
+            x: &tr.t_s,
+            top: &bhp,
+            bottom: &limit,
+            top_label: "bottom-hole pressure",
+            bottom_label: limit_label,
+            marker,
+        },
+    )
+    .context("cannot draw pressure")
 }
 
 fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {

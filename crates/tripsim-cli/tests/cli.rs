@@ -7,7 +7,13 @@ use std::path::Path;
 use std::process::Output;
 
 const EXAMPLE: &str = include_str!("../../../examples/paper-4500m.toml");
-const FIGURES: [&str; 4] = ["displacement", "velocity", "acceleration", "tension"];
+const FIGURES: [&str; 5] = [
+    "displacement",
+    "velocity",
+    "acceleration",
+    "tension",
+    "pressure",
+];
 
 /// Run `tripsim ARGS` with `dir` as the working directory.
 fn tripsim(dir: &Path, args: &[&str]) -> Output {

@@ -96,6 +96,11 @@ impl Well {
     pub fn true_vertical_depth_m(&self, measured_depth_m: f64) -> f64 {
         measured_depth_m * self.inclination_rad.cos()
     }
+
+    /// Pressure of an equivalent mud weight at measured depth `md`: EMW g TVD.
+    pub fn pressure_of_emw_pa(&self, emw_kg_m3: f64, measured_depth_m: f64) -> f64 {
+        emw_kg_m3 * crate::GRAVITY_M_S2 * self.true_vertical_depth_m(measured_depth_m)
+    }
 }
 
 /// The drill string: drill pipe from the surface down to the BHA, then BHA sections.
