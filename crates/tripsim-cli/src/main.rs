@@ -67,6 +67,32 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Axial natural frequencies and mode shapes of the finite-element string.
+    Modes {
+        #[command(flatten)]
+        input: Input,
+        /// Top of the string: fixed, held by the drilling line's stiffness, or free.
+        #[arg(long, value_enum, default_value_t = Top::Line)]
+        top: Top,
+        /// Number of elements over the string (instead of --element-length).
+        #[arg(long)]
+        elements: Option<usize>,
+        /// Element length, a number in m or with a unit.
+        #[arg(long, default_value = "10 m")]
+        element_length: String,
+        /// How many modes.
+        #[arg(long, default_value_t = 10)]
+        count: usize,
+        /// Lumped instead of consistent mass.
+        #[arg(long)]
+        lumped: bool,
+        /// Output directory for modes.csv and the mode-shape figures.
+        #[arg(long, default_value = "out-modes")]
+        out: PathBuf,
+        /// Print the frequencies and shapes as JSON (the files are written as well).
+        #[arg(long)]
+        json: bool,
+    },
     /// Run a scenario and write trace.csv, summary.json and the plots.
     Run {
         #[command(flatten)]
@@ -75,6 +101,13 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Top {
+    Fixed,
+    Line,
+    Free,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -140,6 +173,25 @@ fn main() -> ExitCode {
             out,
             json,
         } => envelope(&input, &step, &out, json),
+        Command::Modes {
+            input,
+            top,
+            elements,
+            element_length,
+            count,
+            lumped,
+            out,
+            json,
+        } => modes(
+            &input,
+            top,
+            elements,
+            &element_length,
+            count,
+            lumped,
+            &out,
+            json,
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -225,6 +277,61 @@ fn envelope(input: &Input, step: &str, out: &std::path::Path, json: bool) -> Res
         print!("{}", report::envelope_table(&name, &env));
         println!(
             "wrote {}/ (envelope.csv, envelope.png, envelope.svg)",
+            out.display()
+        );
+    }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn modes(
+    input: &Input,
+    top: Top,
+    elements: Option<usize>,
+    element_length: &str,
+    count: usize,
+    lumped: bool,
+    out: &std::path::Path,
+    json: bool,
+) -> Result<()> {
+    use tripsim::distributed::{MassModel, Mesh, TopBoundary};
+    let mesh = match elements {
+        Some(0) => anyhow::bail!("--elements: must be at least 1"),
+        Some(n) => Mesh::Elements(n),
+        None => Mesh::ElementLength(quantity(
+            "--element-length",
+            element_length,
+            tripsim::units::Dimension::Length,
+        )?),
+    };
+    if count == 0 {
+        anyhow::bail!("--count: must be at least 1");
+    }
+    let (scenario, name) = input.load()?;
+    output::check_target(out)?;
+    let boundary = match top {
+        Top::Fixed => TopBoundary::Fixed,
+        Top::Free => TopBoundary::Free,
+        Top::Line => match TopBoundary::hoist_at_rest(&scenario) {
+            line @ TopBoundary::Line(_) => line,
+            _ => anyhow::bail!("--top line: the hoist is a prescribed force, so there is no drilling line; use --top free or --top fixed"),
+        },
+    };
+    let mass = if lumped {
+        MassModel::Lumped
+    } else {
+        MassModel::Consistent
+    };
+    let modes = tripsim::distributed::modes(&scenario, mesh, mass, boundary, count)
+        .map_err(|e| anyhow::anyhow!("modes of {name}: {e}"))?;
+    output::write_modes(out, &modes)?;
+    if json {
+        // Keys as the library names them: `frequencies_hz` ascending, `shapes`, `node_depths_m`.
+        println!("{}", serde_json::to_string_pretty(&modes)?);
+    } else {
+        print!("{}", report::modes_table(&name, &modes));
+        println!(
+            "wrote {}/ (modes.csv, mode shapes .png/.svg)",
             out.display()
         );
     }

@@ -120,6 +120,61 @@ pub fn write_dir_atomically(out: &Path, fill: impl FnOnce(&Path) -> Result<()>) 
     Ok(())
 }
 
+/// modes.csv (frequencies and shapes by node) and figures of the first mode shapes, two per
+/// figure, scaled to unit largest displacement.
+pub fn write_modes(out: &Path, modes: &tripsim::distributed::Modes) -> Result<()> {
+    write_dir_atomically(out, |dir| {
+        let path = dir.join("modes.csv");
+        let mut w = csv::Writer::from_path(&path)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        let mut header = vec!["depth_m".to_string()];
+        header.extend(
+            modes
+                .frequencies_hz
+                .iter()
+                .enumerate()
+                .map(|(j, f)| format!("mode_{}_{}_Hz", j + 1, number(*f))),
+        );
+        w.write_record(&header)?;
+        for (i, depth) in modes.node_depths_m.iter().enumerate() {
+            let mut rec = vec![number(*depth)];
+            rec.extend(modes.shapes.iter().map(|shape| number(shape[i])));
+            w.write_record(&rec)?;
+        }
+        w.flush()?;
+        let unit = |shape: &[f64]| {
+            let m = shape.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            shape
+                .iter()
+                .map(|v| if m > 0.0 { v / m } else { 0.0 })
+                .collect::<Vec<f64>>()
+        };
+        let shapes: Vec<Vec<f64>> = modes.shapes.iter().map(|s| unit(s)).collect();
+        for pair in 0..shapes.len().min(4).div_ceil(2) {
+            let (a, b) = (2 * pair, (2 * pair + 1).min(shapes.len() - 1));
+            let label = |j: usize| format!("mode {}: {:.4} Hz", j + 1, modes.frequencies_hz[j]);
+            let (la, lb) = (label(a), label(b));
+            let stem = format!("mode_shapes_{}_{}", a + 1, b + 1);
+            write_figure(
+                dir,
+                &Figure {
+                    file_stem: &stem,
+                    title: "Axial mode shapes of the string (largest displacement = 1)",
+                    y_label: "axial displacement [-]",
+                    x_label: "depth [m]",
+                    x: &modes.node_depths_m,
+                    top: &shapes[a],
+                    bottom: &shapes[b],
+                    top_label: &la,
+                    bottom_label: &lb,
+                    marker: None,
+                },
+            )?;
+        }
+        Ok(())
+    })
+}
+
 /// envelope.csv, envelope.png and envelope.svg of a trip-speed envelope.
 pub fn write_envelope(out: &Path, env: &tripsim::trip_speeds::Envelope) -> Result<()> {
     write_dir_atomically(out, |dir| {

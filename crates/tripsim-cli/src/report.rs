@@ -423,3 +423,36 @@ pub fn envelope_table(name: &str, e: &tripsim::trip_speeds::Envelope) -> String 
     }
     s
 }
+
+/// Natural frequencies of the finite-element string.
+pub fn modes_table(name: &str, m: &tripsim::distributed::Modes) -> String {
+    let mut s = String::new();
+    use tripsim::distributed::{MassModel, TopBoundary};
+    let top = match m.top {
+        TopBoundary::Fixed => "fixed".to_string(),
+        TopBoundary::Free => "free".to_string(),
+        TopBoundary::Line(k) => format!("held by the drilling line, {k:.4e} N/m"),
+    };
+    let mass = match m.mass_model {
+        MassModel::Consistent => "consistent",
+        MassModel::Lumped => "lumped",
+    };
+    let _ = writeln!(
+        s,
+        "tripsim modes: {name}\n{} nodes, {mass} mass, top {top}",
+        m.node_depths_m.len()
+    );
+    for (j, f) in m.frequencies_hz.iter().enumerate() {
+        let period = if *f > 0.0 {
+            format!("period {:.4} s", 1.0 / f)
+        } else {
+            "rigid-body mode".into()
+        };
+        row(
+            &mut s,
+            &format!("mode {}", j + 1),
+            format!("{f:.6} Hz  ({period})"),
+        );
+    }
+    s
+}

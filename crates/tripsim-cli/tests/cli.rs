@@ -381,3 +381,70 @@ fn envelope_writes_its_files_and_needs_the_window() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("well.pore_pressure"));
     assert!(!dir.path().join("env2").exists());
 }
+
+#[test]
+fn modes_lists_ascending_frequencies_and_writes_shapes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = json(&ok(
+        dir.path(),
+        &[
+            "modes",
+            "--element-length",
+            "50 m",
+            "--count",
+            "5",
+            "--json",
+        ],
+    ));
+    let f: Vec<f64> = out["frequencies_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(f.len(), 5);
+    assert!(f.windows(2).all(|w| w[0] < w[1]), "{f:?}");
+    assert!(
+        f[0] > 0.2 && f[0] < 0.25,
+        "first mode of the default case: {f:?}"
+    );
+    let free = json(&ok(
+        dir.path(),
+        &[
+            "modes",
+            "--elements",
+            "20",
+            "--top",
+            "free",
+            "--count",
+            "2",
+            "--json",
+            "--out",
+            "free",
+        ],
+    ));
+    assert_eq!(
+        free["frequencies_hz"][0].as_f64(),
+        Some(0.0),
+        "a free string has a rigid-body mode"
+    );
+    assert!(listing(&dir.path().join("out-modes")).contains(&"modes.csv".to_string()));
+    let text = ok(
+        dir.path(),
+        &[
+            "modes",
+            "--elements",
+            "10",
+            "--count",
+            "3",
+            "--top",
+            "fixed",
+            "--out",
+            "fixed",
+        ],
+    );
+    assert!(
+        text.contains("mode 3") && text.contains("top fixed"),
+        "{text}"
+    );
+}
