@@ -123,7 +123,8 @@ impl Rheology {
 /// 200, 100, 6 and 3 rpm. One dial degree is taken as 1 lbf/100ft2 of shear stress, the
 /// field convention behind PV and YP (API RP 13D gives 1.066 lbf/100ft2 for the standard
 /// R1-B1-F1 combination; see the module documentation).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FannReadings {
     pub r600: f64,
     pub r300: f64,

@@ -23,47 +23,22 @@ struct Case {
     viscous: f64,
 }
 
-fn case() -> impl Strategy<Value = Case> {
-    (
-        prop_oneof![-1.2..-0.1f64, 0.1..1.5f64],
-        0.3..6.0f64,
-        0.0..0.6f64,
-        0.5..1.0f64,
-        0.0..15.0f64,
-        0.0..8.0f64,
-        0.0..0.04f64,
-        0.0..0.05f64,
-        0.0..5e4f64,
-        0.0..60.0f64,
-        0.0..2e4f64,
-    )
-        .prop_map(
-            |(
-                speed,
-                ramp,
-                mu_s,
-                kinetic_ratio,
-                gel,
-                yield_point,
-                pv,
-                eta,
-                guide_normal,
-                inclination_deg,
-                viscous,
-            )| Case {
-                speed,
-                ramp,
-                mu_s,
-                kinetic_ratio,
-                gel,
-                yield_point,
-                pv,
-                eta,
-                guide_normal,
-                inclination_deg,
-                viscous,
-            },
-        )
+prop_compose! {
+    fn case()(
+        speed in prop_oneof![-1.2..-0.1f64, 0.1..1.5f64],
+        ramp in 0.3..6.0f64,
+        mu_s in 0.0..0.6f64,
+        kinetic_ratio in 0.5..1.0f64,
+        gel in 0.0..15.0f64,
+        yield_point in 0.0..8.0f64,
+        pv in 0.0..0.04f64,
+        eta in 0.0..0.05f64,
+        guide_normal in 0.0..5e4f64,
+        inclination_deg in 0.0..60.0f64,
+        viscous in 0.0..2e4f64,
+    ) -> Case {
+        Case { speed, ramp, mu_s, kinetic_ratio, gel, yield_point, pv, eta, guide_normal, inclination_deg, viscous }
+    }
 }
 
 fn scenario(c: &Case) -> Scenario {

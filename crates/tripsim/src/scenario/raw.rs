@@ -142,7 +142,7 @@ pub struct RawMud {
     /// Herschel-Bulkley yield stress.
     pub yield_stress: Option<Quantity>,
     /// Fann 35 dial readings; the rheology's parameters are fitted to them.
-    pub fann: Option<RawFann>,
+    pub fann: Option<crate::rheology::FannReadings>,
     pub gel_strength: Quantity,
     /// A number, or "computed" (from the annular geometry and flow regime).
     pub clinging_constant: NumberOrName,
@@ -150,18 +150,6 @@ pub struct RawMud {
     pub flow_model: Option<String>,
     /// Speed of sound in the mud (bounds the inertial surge pressure).
     pub sound_speed: Option<Quantity>,
-}
-
-/// Fann 35 viscometer dial readings (degrees) at 600, 300, 200, 100, 6 and 3 rpm.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawFann {
-    pub r600: f64,
-    pub r300: f64,
-    pub r200: f64,
-    pub r100: f64,
-    pub r6: f64,
-    pub r3: f64,
 }
 
 #[derive(Clone, Debug, Deserialize)]

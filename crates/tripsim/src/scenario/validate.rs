@@ -5,7 +5,7 @@
 use super::raw::{NumberOrName, Quantity, RawMud, RawScenario};
 use super::*;
 use crate::damping::LossFactorMaterial;
-use crate::rheology::{fit, FannReadings, FlowModel, Rheology, RheologyKind};
+use crate::rheology::{fit, FlowModel, Rheology, RheologyKind};
 use crate::swab::{Clinging, PipeEnd, DEFAULT_SOUND_SPEED_M_S};
 use crate::units::{parse_quantity, Dimension};
 
@@ -931,16 +931,8 @@ fn validate_mud(m: &RawMud, density: f64) -> Result<Mud, ScenarioError> {
     }
     let (rheology, fann) = match &m.fann {
         Some(f) => {
-            let readings = FannReadings {
-                r600: f.r600,
-                r300: f.r300,
-                r200: f.r200,
-                r100: f.r100,
-                r6: f.r6,
-                r3: f.r3,
-            };
-            let r = fit(kind, &readings).map_err(|e| ScenarioError::new("mud.fann", e))?;
-            (r, Some(readings))
+            let r = fit(kind, f).map_err(|e| ScenarioError::new("mud.fann", e))?;
+            (r, Some(*f))
         }
         None => {
             let nonneg = |key: &str,
