@@ -10,13 +10,17 @@
 //!
 //! Modules are named after the physics:
 //! - [`geometry`]: pipe and annulus geometry, masses, buoyancy;
-//! - [`rheology`]: drilling-mud flow laws behind one interface;
-//! - [`swab`]: gel breaking and swab/surge pressure of the moving string;
+//! - [`rheology`]: drilling-mud flow laws (Newtonian, Bingham, power law,
+//!   Herschel-Bulkley), Fann fits and the API RP 13D friction factors;
+//! - [`swab`]: gel breaking, swab/surge and inertial pressure of the moving string;
+//! - [`trip_speeds`]: steady surge/swab of a trip and the safe trip-speed envelope;
 //! - [`friction`]: Coulomb contacts with static and kinetic limits;
 //! - [`damping`]: viscous and structural (hysteretic) damping;
 //! - [`hoisting`]: drilling line, block-speed command, prescribed hook force;
 //! - [`two_mass`]: the paper's two-mass model of platform, string and BHA;
-//! - [`modes`]: natural frequencies of the linearised model;
+//! - [`distributed`]: the finite-element string (bar elements, sections, end masses);
+//! - [`modes`]: natural frequencies: two-mass closed forms, continuum references and the
+//!   generalised symmetric eigenproblem of the finite-element string;
 //! - [`integration`]: the Dormand-Prince integrator with event location.
 
 pub mod damping;
