@@ -191,12 +191,7 @@ pub fn write_envelope(out: &Path, env: &tripsim::trip_speeds::Envelope) -> Resul
             "max_run_speed_m_s",
             "run_limit",
         ])?;
-        let limit = |l: tripsim::trip_speeds::Limit| {
-            serde_json::to_value(l)
-                .ok()
-                .and_then(|v| v.as_str().map(str::to_string))
-                .unwrap_or_default()
-        };
+        let limit = |l: tripsim::trip_speeds::Limit| crate::report::serde_name(&l);
         for r in &env.rows {
             w.write_record([
                 number(r.bit_depth_m),

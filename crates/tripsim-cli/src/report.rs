@@ -8,6 +8,14 @@ use tripsim::scenario::Scenario;
 use tripsim::simulation::Summary;
 use tripsim::two_mass::ModelReport;
 
+/// The name a value has in scenario files (its serde spelling).
+pub fn serde_name<T: serde::Serialize>(v: &T) -> String {
+    serde_json::to_value(v)
+        .ok()
+        .and_then(|j| j.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
 fn row(s: &mut String, label: &str, value: String) {
     let _ = writeln!(s, "  {label:<46} {value}");
 }
@@ -130,6 +138,33 @@ pub fn model_table(sc: &Scenario, d: &ModelReport) -> String {
         format!("{:.1} N", d.derrick_load_hoisting_n),
     );
     let _ = writeln!(s, "friction and mud");
+    let (tau_y, n, k) = sc.mud.rheology.herschel_bulkley();
+    row(
+        &mut s,
+        "rheology (as Herschel-Bulkley tau_y, n, K)",
+        format!(
+            "{}: {tau_y:.4} Pa, {n:.4}, {k:.5} Pa s^n{}",
+            serde_name(&sc.mud.rheology.kind()),
+            if sc.mud.fann.is_some() {
+                " (fitted to Fann readings)"
+            } else {
+                ""
+            }
+        ),
+    );
+    row(
+        &mut s,
+        "flow model, string end, clinging constant",
+        format!(
+            "{}, {}, {}",
+            serde_name(&sc.mud.flow_model),
+            serde_name(&sc.string.end),
+            match sc.mud.clinging {
+                tripsim::swab::Clinging::Given(k) => format!("{k} (given)"),
+                tripsim::swab::Clinging::Computed => "computed".to_string(),
+            }
+        ),
+    );
     row(
         &mut s,
         "guide friction static / kinetic",
