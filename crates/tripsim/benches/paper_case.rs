@@ -30,5 +30,18 @@ fn trip_speed_envelope(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, paper_case, trip_speed_envelope);
+/// The open-ended string with Fann-fitted Herschel-Bulkley mud and computed clinging
+/// constant: the annulus/bore split is solved at every evaluation.
+fn open_end_case(c: &mut Criterion) {
+    let text = include_str!("../../../examples/fann-open-end.toml");
+    let scenario = Scenario::from_toml_str(text).expect("open-end scenario");
+    let mut group = c.benchmark_group("open_end");
+    group.sample_size(10);
+    group.bench_function("fann_open_end_60s", |b| {
+        b.iter(|| simulate(std::hint::black_box(&scenario), &mut |_| {}).expect("run"))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, paper_case, trip_speed_envelope, open_end_case);
 criterion_main!(benches);
