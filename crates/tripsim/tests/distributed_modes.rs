@@ -9,7 +9,7 @@
 
 use std::f64::consts::PI;
 use tripsim::distributed::{
-    modes, modes_tridiagonal, MassModel, Mesh, Modes, StringMesh, TopBoundary,
+    modes, modes_tridiagonal, DistributedError, MassModel, Mesh, Modes, StringMesh, TopBoundary,
 };
 use tripsim::geometry::ring_area;
 use tripsim::modes::{fixed_top_bar_frequency_hz, tip_mass_root};
@@ -42,6 +42,9 @@ fn pipe(s: &Scenario) -> (f64, f64, f64, f64) {
         );
     (l, m, ea, (ea / m).sqrt())
 }
+
+/// `distributed::modes` or `distributed::modes_tridiagonal`.
+type Solver = fn(&Scenario, Mesh, MassModel, TopBoundary, usize) -> Result<Modes, DistributedError>;
 
 fn rel(a: f64, b: f64) -> f64 {
     a / b - 1.0
@@ -147,33 +150,14 @@ fn consistent_error_falls_as_h_squared_between_the_bounds() {
     let exact = tip_mass_root(m * l / tip) * c / (2.0 * PI * l);
     let mut previous: Option<f64> = None;
     for n in [8, 16, 32, 64] {
-        let fc = modes(
-            &s,
-            Mesh::Elements(n),
-            MassModel::Consistent,
-            TopBoundary::Fixed,
-            1,
-        )
-        .unwrap()
-        .frequencies_hz[0];
-        let fl = modes(
-            &s,
-            Mesh::Elements(n),
-            MassModel::Lumped,
-            TopBoundary::Fixed,
-            1,
-        )
-        .unwrap()
-        .frequencies_hz[0];
-        let ft = modes_tridiagonal(
-            &s,
-            Mesh::Elements(n),
-            MassModel::Consistent,
-            TopBoundary::Fixed,
-            1,
-        )
-        .unwrap()
-        .frequencies_hz[0];
+        let first = |solve: Solver, mass: MassModel| {
+            solve(&s, Mesh::Elements(n), mass, TopBoundary::Fixed, 1)
+                .unwrap()
+                .frequencies_hz[0]
+        };
+        let fc = first(modes, MassModel::Consistent);
+        let fl = first(modes, MassModel::Lumped);
+        let ft = first(modes_tridiagonal, MassModel::Consistent);
         let (ec, el) = (rel(fc, exact), rel(fl, exact));
         let ratio = previous.map(|p| p / ec);
         eprintln!(
