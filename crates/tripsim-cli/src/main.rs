@@ -1,6 +1,7 @@
 //! `tripsim`: the command-line layer over the tripsim library. It reads a scenario, calls
 //! the library and writes the results; no physics lives here.
 
+mod heatmap;
 mod output;
 mod plot;
 mod report;
@@ -231,21 +232,51 @@ fn run(input: &Input, out: &std::path::Path) -> Result<()> {
     output::check_target(out)?;
     let started = std::time::Instant::now();
     let bar = report::Progress::new(started);
-    let sim = tripsim::simulation::simulate(&scenario, &mut |f| bar.update(f))
-        .map_err(|e| anyhow::anyhow!("simulation of {name} failed: {e}"))?;
-    bar.finish();
-    let elapsed = started.elapsed();
-    let model = tripsim::two_mass::TwoMass::new(&scenario);
-    let derived = model.report(&scenario);
-    output::write_run(out, &scenario, &derived, &sim)?;
-    print!(
-        "{}",
-        report::summary_table(&name, &sim.summary, elapsed, scenario.solver.duration_s)
-    );
-    println!(
-        "wrote {}/ (trace.csv, summary.json, displacement, velocity, acceleration, tension, pressure .png/.svg)",
-        out.display()
-    );
+    let derived = tripsim::two_mass::TwoMass::new(&scenario).report(&scenario);
+    let files = "trace.csv, summary.json, displacement, velocity, acceleration, tension, pressure .png/.svg";
+    match &scenario.model {
+        tripsim::scenario::ModelKind::TwoMass => {
+            let sim = tripsim::simulation::simulate(&scenario, &mut |f| bar.update(f))
+                .map_err(|e| anyhow::anyhow!("simulation of {name} failed: {e}"))?;
+            bar.finish();
+            let elapsed = started.elapsed();
+            output::write_run(out, &scenario, &derived, &sim)?;
+            print!(
+                "{}",
+                report::summary_table(&name, &sim.summary, elapsed, scenario.solver.duration_s)
+            );
+            println!("wrote {}/ ({files})", out.display());
+        }
+        tripsim::scenario::ModelKind::Distributed {
+            mesh,
+            mass,
+            time_step_s,
+        } => {
+            let settings = tripsim::distributed_dynamics::DistributedSettings {
+                mesh: *mesh,
+                mass_model: *mass,
+                time_step_s: *time_step_s,
+            };
+            let run = tripsim::distributed_dynamics::simulate_distributed(
+                &scenario,
+                &settings,
+                &mut |f| bar.update(f),
+            )
+            .map_err(|e| anyhow::anyhow!("distributed simulation of {name} failed: {e}"))?;
+            bar.finish();
+            let elapsed = started.elapsed();
+            output::write_distributed_run(out, &scenario, &derived, &run)?;
+            print!(
+                "{}",
+                report::summary_table(&name, &run.summary.run, elapsed, scenario.solver.duration_s)
+            );
+            print!("{}", report::distributed_table(&run.summary));
+            println!(
+                "wrote {}/ ({files}, string_force.csv, force_map.png, force_envelope .png/.svg)",
+                out.display()
+            );
+        }
+    }
     Ok(())
 }
 

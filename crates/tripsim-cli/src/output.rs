@@ -60,11 +60,101 @@ pub fn write_run(
     model: &ModelReport,
     sim: &Simulation,
 ) -> Result<()> {
+    write_dir_atomically(out, |dir| write_run_files(dir, scenario, model, sim, None))
+}
+
+/// The files of a run, into `dir`; `extra` adds entries to summary.json.
+fn write_run_files(
+    dir: &Path,
+    scenario: &Scenario,
+    model: &ModelReport,
+    sim: &Simulation,
+    extra: Option<(&str, serde_json::Value)>,
+) -> Result<()> {
+    write_trace(&dir.join("trace.csv"), sim)?;
+    write_summary(&dir.join("summary.json"), scenario, model, sim, extra)?;
+    write_figures(dir, sim)?;
+    write_pressure_figure(dir, scenario, sim)
+}
+
+/// A distributed run: the two-mass files for the top and bottom nodes, plus
+/// string_force.csv (element forces over time), force_map.png (the dynamic force over
+/// depth and time) and force_envelope.png/.svg (the least and largest force by depth).
+pub fn write_distributed_run(
+    out: &Path,
+    scenario: &Scenario,
+    model: &ModelReport,
+    run: &tripsim::distributed_dynamics::DistributedRun,
+) -> Result<()> {
+    let sim = Simulation {
+        trace: run.trace.clone(),
+        summary: run.summary.run.clone(),
+    };
+    let extra = serde_json::json!({
+        "force": run.summary.force,
+        "time_step_s": run.summary.time_step_s,
+        "nodes": run.summary.nodes,
+        "elements": run.summary.elements,
+        "force_interval_s": run.summary.force_interval_s,
+        "max_contact_iterations": run.summary.max_contact_iterations,
+    });
     write_dir_atomically(out, |dir| {
-        write_trace(&dir.join("trace.csv"), sim)?;
-        write_summary(&dir.join("summary.json"), scenario, model, sim)?;
-        write_figures(dir, sim)?;
-        write_pressure_figure(dir, scenario, sim)
+        write_run_files(dir, scenario, model, &sim, Some(("distributed", extra)))?;
+        // Element forces: one row per sampled time, one column per element midpoint.
+        let path = dir.join("string_force.csv");
+        let mut w = csv::Writer::from_path(&path)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        let mut header = vec!["t_s".to_string()];
+        header.extend(
+            run.element_depths_m
+                .iter()
+                .map(|z| format!("F_{}m_N", number(*z))),
+        );
+        w.write_record(&header)?;
+        for (t, row) in run.force_times_s.iter().zip(&run.element_force_n) {
+            let mut rec = vec![number(*t)];
+            rec.extend(row.iter().map(|f| number(*f)));
+            w.write_record(&rec)?;
+        }
+        w.flush()?;
+        let dynamic_kn: Vec<Vec<f64>> = run
+            .element_force_n
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .zip(&run.element_static_force_n)
+                    .map(|(f, f0)| (f - f0) / 1e3)
+                    .collect()
+            })
+            .collect();
+        crate::heatmap::write_depth_time_map(
+            dir,
+            &crate::heatmap::DepthTimeMap {
+                file_stem: "force_map",
+                title: "Dynamic axial force along the string (force - static)",
+                value_label: "dynamic axial force [kN]",
+                times_s: &run.force_times_s,
+                depths_m: &run.element_depths_m,
+                values: &dynamic_kn,
+            },
+        )?;
+        let kn = |v: &[f64]| v.iter().map(|f| f / 1e3).collect::<Vec<f64>>();
+        let (max_kn, min_kn) = (kn(&run.force_max_n), kn(&run.force_min_n));
+        write_figure(
+            dir,
+            &Figure {
+                file_stem: "force_envelope",
+                title: "Axial force envelope along the string over the run",
+                y_label: "axial force [kN] (tension positive)",
+                x_label: "depth [m]",
+                x: &run.element_depths_m,
+                top: &max_kn,
+                bottom: &min_kn,
+                top_label: "largest force",
+                bottom_label: "least force",
+                marker: None,
+            },
+        )
     })
 }
 
@@ -314,11 +404,15 @@ fn write_summary(
     scenario: &Scenario,
     model: &ModelReport,
     sim: &Simulation,
+    extra: Option<(&str, serde_json::Value)>,
 ) -> Result<()> {
     let mut doc = serde_json::to_value(&sim.summary)?;
     let obj = doc
         .as_object_mut()
         .expect("the summary serialises to an object");
+    if let Some((key, value)) = extra {
+        obj.insert(key.into(), value);
+    }
     obj.insert("model".into(), serde_json::to_value(model)?);
     obj.insert("scenario".into(), serde_json::to_value(scenario)?);
     let text = serde_json::to_string_pretty(&unit_keys(doc))?;

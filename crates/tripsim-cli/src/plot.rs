@@ -94,6 +94,11 @@ pub fn write_figure(dir: &Path, figure: &Figure) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Register the embedded fonts for other figure writers (the depth-time map).
+pub fn register_fonts() -> anyhow::Result<()> {
+    ensure_fonts()
+}
+
 /// Register the embedded DejaVu Sans fonts as plotters' "sans-serif" family, once per process.
 fn ensure_fonts() -> anyhow::Result<()> {
     static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();

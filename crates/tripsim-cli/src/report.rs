@@ -491,3 +491,38 @@ pub fn modes_table(name: &str, m: &tripsim::distributed::Modes) -> String {
     }
     s
 }
+
+/// The distributed run's own numbers: mesh, step, peak axial force.
+pub fn distributed_table(d: &tripsim::distributed_dynamics::DistributedSummary) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "distributed string");
+    row(
+        &mut s,
+        "elements / nodes, time step",
+        format!("{} / {}, {:.4e} s", d.elements, d.nodes, d.time_step_s),
+    );
+    let f = &d.force;
+    row(
+        &mut s,
+        "peak axial force",
+        format!(
+            "{:.1} kN at {:.1} m, {:.3} s (static there {:.1} kN, ratio {:.3})",
+            f.peak_force_n / 1e3,
+            f.peak_depth_m,
+            f.peak_time_s,
+            f.static_force_n / 1e3,
+            f.dynamic_to_static_ratio
+        ),
+    );
+    row(
+        &mut s,
+        "least axial force",
+        format!(
+            "{:.1} kN at {:.1} m, {:.3} s",
+            f.min_force_n / 1e3,
+            f.min_depth_m,
+            f.min_time_s
+        ),
+    );
+    s
+}

@@ -455,3 +455,57 @@ fn modes_lists_ascending_frequencies_and_writes_shapes() {
         "{text}"
     );
 }
+
+#[test]
+fn distributed_run_writes_the_force_along_the_string() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = [
+        "run",
+        "--set",
+        "model.kind=distributed",
+        "--set",
+        "model.element_length=150 m",
+        "--set",
+        "solver.duration=8 s",
+        "--out",
+        "out",
+    ];
+    let text = ok(dir.path(), &args);
+    assert!(text.contains("peak axial force"), "{text}");
+    let files = listing(&dir.path().join("out"));
+    for f in [
+        "string_force.csv",
+        "force_map.png",
+        "force_envelope.png",
+        "force_envelope.svg",
+        "trace.csv",
+    ] {
+        assert!(files.contains(&f.to_string()), "{f} missing: {files:?}");
+    }
+    let summary = json(&std::fs::read_to_string(dir.path().join("out/summary.json")).unwrap());
+    let peak = num(&summary, "/distributed/force/peak_force_N");
+    let static_at = num(&summary, "/distributed/force/static_force_N");
+    assert!(peak > static_at && static_at > 0.0, "{peak} {static_at}");
+    assert_eq!(summary["scenario"]["model"]["kind"], "distributed");
+    let csv = std::fs::read_to_string(dir.path().join("out/string_force.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(header.starts_with("t_s,F_"), "{header}");
+    assert_eq!(
+        header.split(',').count(),
+        31,
+        "30 elements of 150 m: {header}"
+    );
+    // A distributed-only key with the two-mass model is an error naming it.
+    let bad = tripsim(
+        dir.path(),
+        &[
+            "check",
+            "--set",
+            "model.kind=two-mass",
+            "--set",
+            "model.elements=10",
+        ],
+    );
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("model.elements"));
+}

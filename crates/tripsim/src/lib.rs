@@ -25,6 +25,7 @@
 
 pub mod damping;
 pub mod distributed;
+pub mod distributed_dynamics;
 pub mod friction;
 pub mod geometry;
 pub mod hoisting;

@@ -68,6 +68,21 @@ pub struct Scenario {
     pub damping: Damping,
     pub hoist: HoistInput,
     pub solver: SolverSettings,
+    pub model: ModelKind,
+}
+
+/// Which model of the string a run uses.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum ModelKind {
+    /// The paper's two-mass model (event-driven stick-slip integration).
+    TwoMass,
+    /// The finite-element string (fixed-step trapezoidal integration).
+    Distributed {
+        mesh: crate::distributed::Mesh,
+        mass: crate::distributed::MassModel,
+        time_step_s: Option<f64>,
+    },
 }
 
 /// The well: measured depth of the bit, open hole, casing above the shoe, inclination.

@@ -80,6 +80,23 @@ pub struct RawScenario {
     pub damping: RawDamping,
     pub hoist: RawHoist,
     pub solver: RawSolver,
+    /// Optional: which model of the string (default: the paper's two-mass model).
+    pub model: Option<RawModel>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawModel {
+    /// "two-mass" (default) or "distributed".
+    pub kind: String,
+    /// Distributed: number of elements over the string; excludes `element_length`.
+    pub elements: Option<i64>,
+    /// Distributed: element length (default "10 m").
+    pub element_length: Option<Quantity>,
+    /// Distributed: "consistent" (default) or "lumped" mass.
+    pub mass: Option<String>,
+    /// Distributed: fixed time step (default: the stiffest element's wave transit time).
+    pub time_step: Option<Quantity>,
 }
 
 #[derive(Clone, Debug, Deserialize)]

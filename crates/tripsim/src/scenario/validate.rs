@@ -748,6 +748,7 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
         tolerance,
     };
 
+    let model = validate_model(raw.model.as_ref())?;
     Ok(Scenario {
         well,
         string,
@@ -757,6 +758,7 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
         damping,
         hoist,
         solver,
+        model,
     })
 }
 
@@ -1060,4 +1062,82 @@ fn validate_mud(m: &RawMud, density: f64) -> Result<Mud, ScenarioError> {
         flow_model,
         sound_speed_m_s,
     })
+}
+
+/// The optional `[model]` table.
+fn validate_model(m: Option<&super::raw::RawModel>) -> Result<ModelKind, ScenarioError> {
+    use crate::distributed::{MassModel, Mesh};
+    let Some(m) = m else {
+        return Ok(ModelKind::TwoMass);
+    };
+    let distributed_only = [
+        ("model.elements", m.elements.is_some()),
+        ("model.element_length", m.element_length.is_some()),
+        ("model.mass", m.mass.is_some()),
+        ("model.time_step", m.time_step.is_some()),
+    ];
+    match m.kind.as_str() {
+        "two-mass" => {
+            if let Some((key, _)) = distributed_only.iter().find(|(_, given)| *given) {
+                return Err(ScenarioError::new(
+                    *key,
+                    "used only with model.kind = \"distributed\"",
+                ));
+            }
+            Ok(ModelKind::TwoMass)
+        }
+        "distributed" => {
+            let mesh = match (m.elements, &m.element_length) {
+                (Some(_), Some(_)) => {
+                    return Err(ScenarioError::new(
+                        "model.elements",
+                        "give either model.elements or model.element_length, not both",
+                    ))
+                }
+                (Some(n), None) => {
+                    if !(1..=1_000_000).contains(&n) {
+                        return Err(ScenarioError::new(
+                            "model.elements",
+                            format!("number of elements must lie in 1..=1000000, got {n}"),
+                        ));
+                    }
+                    Mesh::Elements(n as usize)
+                }
+                (None, q) => Mesh::ElementLength(positive(
+                    "model.element_length",
+                    opt_si("model.element_length", q, Dimension::Length, 10.0)?,
+                    "element length",
+                )?),
+            };
+            let mass = match m.mass.as_deref().unwrap_or("consistent") {
+                "consistent" => MassModel::Consistent,
+                "lumped" => MassModel::Lumped,
+                other => {
+                    return Err(ScenarioError::new(
+                        "model.mass",
+                        format!(
+                            "unknown mass model \"{other}\"; expected \"consistent\" or \"lumped\""
+                        ),
+                    ))
+                }
+            };
+            let time_step_s = match &m.time_step {
+                Some(q) => Some(positive(
+                    "model.time_step",
+                    si("model.time_step", q, Dimension::Time)?,
+                    "time step",
+                )?),
+                None => None,
+            };
+            Ok(ModelKind::Distributed {
+                mesh,
+                mass,
+                time_step_s,
+            })
+        }
+        other => Err(ScenarioError::new(
+            "model.kind",
+            format!("unknown model \"{other}\"; expected \"two-mass\" or \"distributed\""),
+        )),
+    }
 }

@@ -1,0 +1,803 @@
+//! Time-domain response of the finite-element string ([`crate::distributed`]): stress
+//! waves travel along it and the axial force is known at every depth.
+//!
+//! # Equations
+//!
+//! Nodal displacements u_i from the static state (up positive; node 0 is the platform with
+//! the travelling mass, the last node the bit):
+//!
+//! ```text
+//! M v' + C v + K u = f(t, u0, v0, v_bit) + r,        u' = v
+//! ```
+//!
+//! with M and K the mesh's tridiagonal matrices and C = (c/k) K stiffness-proportional, c
+//! the two-mass model's total string damping ([`TwoMass::damping_n_s_m`], viscous plus the
+//! structural equivalent) and k its stiffness EA/L: one element reproduces the two-mass
+//! dashpot exactly. The static stretch is absorbed as in the two-mass model, so the only
+//! load at node 0 is F_hook(t, u0, v0) - W (W the static hook load); the drilling line's
+//! force is linear in u0 and v0 for a given time and is treated implicitly (its stiffness
+//! n^2 E_r A_r / L_u(t) and damping join node 0's diagonal); a prescribed force table is
+//! explicit in t.
+//!
+//! Contacts r (set-valued Coulomb: any force up to the static limit S_i holds a node at rest,
+//! a sliding node feels the kinetic K_i against its velocity):
+//! - the guide rails at node 0 ([`TwoMass::guide`]);
+//! - wall friction distributed over the nodes: each element's buoyed weight gives its
+//!   normal force by the same model as [`wellbore_normal_force`], shared half to each of
+//!   its nodes, BHA point masses on their node; the sum is the two-mass model's lumped
+//!   normal force;
+//! - the mud at the last node, exactly as [`TwoMass::bha_contact`] but without the wall
+//!   share: the gel (or the yield force if larger) until the bit first slides, then the
+//!   yield force; kinetic: the yield force.
+//!
+//! The speed-dependent swab/surge force keeps the two-mass lumping: the whole
+//! [`SwabModel::viscous_force_n`] acts on the last node, driven by its velocity, and is
+//! linearised about the velocity at the start of each step (its slope, by a forward
+//! difference, joins the last node's diagonal), which keeps the scheme second order. A
+//! per-annular-section swab force driven by the local pipe velocity is not modelled.
+//!
+//! # Time stepping
+//!
+//! The trapezoidal rule (average-acceleration Newmark) in velocity form with a fixed step:
+//!
+//! ```text
+//! (M + dt/2 C + dt^2/4 K) v1 = M v0 - dt K (u0 + (dt/4 + alpha/2) v0) + dt f_mid + dt r
+//! u1 = u0 + dt/2 (v0 + v1)
+//! ```
+//!
+//! (alpha = c/k). It is unconditionally stable and conserves the energy of the linear
+//! undamped system exactly; with the mid-step forces the discrete energy balance
+//! (kinetic + elastic + W u0 - hook work + dissipation) closes to round-off, friction and
+//! mud included. The effective matrix is symmetric positive-definite tridiagonal and is
+//! eliminated afresh at every step and contact iteration (the line stiffness, the swab slope
+//! and the stuck set change it): one O(n) pass, no allocation.
+//!
+//! Contacts are solved per step by an active-set iteration: each contact node starts stuck
+//! (v1 = 0) if it was at rest, else sliding in the direction it moved; a stuck node's row
+//! and column are replaced by the identity (the rest stays tridiagonal); a stuck node whose
+//! holding force exceeds S_i starts sliding against it; a sliding node whose velocity would
+//! change sign sticks. Repeat until nothing changes (error after [`MAX_CONTACT_ITERATIONS`]).
+//! A node at rest is held up to its static limit, as in the two-mass model's
+//! `consistent_modes`.
+//!
+//! # Step size
+//!
+//! The default dt is min over elements of h / c (c = sqrt(EA / m), the element's wave
+//! speed): a wave crosses the stiffest element in one step. The trapezoidal rule is stable at
+//! any dt, but a front shorter than a few steps is smeared (its high wavenumbers are
+//! dispersed and, for dt much larger than h / c, lost); at the Courant length the mesh and
+//! the time step resolve the same wavelengths. The step is then reduced so that the
+//! scenario's output interval is a whole number of steps, and every output row is a step
+//! end. Accelerations in the trace are the last step's (v1 - v0) / dt; contact forces the
+//! last step's mid-step values.
+
+use crate::distributed::{DistributedError, MassModel, Mesh, StringMesh};
+use crate::friction::wellbore_normal_force;
+use crate::geometry::StringMasses;
+use crate::hoisting::Hoist;
+use crate::scenario::Scenario;
+use crate::simulation::{SimulationError, Summary, Trace};
+use crate::two_mass::TwoMass;
+use serde::Serialize;
+
+/// Most active-set iterations per step before a run fails with
+/// [`SimulationError::NoConsistentContact`].
+pub const MAX_CONTACT_ITERATIONS: usize = 200;
+
+/// Most values (rows x elements) kept in [`DistributedRun::element_force_n`]: the force
+/// table's interval is the smallest multiple of the output interval that stays below it.
+pub const MAX_FORCE_VALUES: usize = 2_000_000;
+
+/// How the string is discretised in space and time.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct DistributedSettings {
+    pub mesh: Mesh,
+    pub mass_model: MassModel,
+    /// Time step, s; default (None) the Courant step min h / c. Reduced, if needed, so that
+    /// the output interval is a whole number of steps.
+    pub time_step_s: Option<f64>,
+}
+
+impl Default for DistributedSettings {
+    /// 10 m elements, consistent mass, the Courant step.
+    fn default() -> Self {
+        Self {
+            mesh: Mesh::ElementLength(10.0),
+            mass_model: MassModel::Consistent,
+            time_step_s: None,
+        }
+    }
+}
+
+/// Why a distributed run could not be done.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum DistributedRunError {
+    #[error(transparent)]
+    Mesh(#[from] DistributedError),
+    #[error("time step must be positive and finite, got {0} s")]
+    InvalidTimeStep(f64),
+    #[error("{0}")]
+    Simulation(SimulationError),
+}
+
+impl From<SimulationError> for DistributedRunError {
+    fn from(e: SimulationError) -> Self {
+        Self::Simulation(e)
+    }
+}
+
+/// The largest axial force of the run and where it occurred.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ForcePeak {
+    /// Largest element force over all elements and steps, N.
+    pub peak_force_n: f64,
+    /// Depth of the element midpoint where it occurred.
+    pub peak_depth_m: f64,
+    pub peak_time_s: f64,
+    /// Static force at that depth (buoyed weight below).
+    pub static_force_n: f64,
+    /// peak_force_n / static_force_n (the dynamic amplification; infinite if the static
+    /// force there is zero).
+    pub dynamic_to_static_ratio: f64,
+    /// Smallest element force (negative: compression), where and when.
+    pub min_force_n: f64,
+    pub min_depth_m: f64,
+    pub min_time_s: f64,
+}
+
+/// Headline numbers of a distributed run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DistributedSummary {
+    /// The two-mass summary's fields for the top and bottom nodes. `steps_accepted` counts
+    /// the fixed steps, `steps_rejected` is 0, `switching_events` counts stick/slip changes
+    /// of all contact nodes, `bha_stick_slip_transitions` those of the last node.
+    pub run: Summary,
+    pub force: ForcePeak,
+    pub time_step_s: f64,
+    pub nodes: usize,
+    pub elements: usize,
+    /// Interval of the element-force table, s.
+    pub force_interval_s: f64,
+    /// Most active-set iterations any step needed.
+    pub max_contact_iterations: usize,
+}
+
+/// A distributed run's result (SI units).
+#[derive(Clone, Debug, Serialize)]
+pub struct DistributedRun {
+    /// The two-mass trace columns: x = node 0 (platform), y = the last node (bit). Tensions
+    /// at the top and bottom of the pipe are the static tension at the pipe's ends plus the
+    /// dynamic force of its first and last element; `bha_friction_n` is the wall friction
+    /// summed over all nodes; `mud_force_n` the gel/yield and swab force on the last node.
+    #[serde(skip)]
+    pub trace: Trace,
+    pub summary: DistributedSummary,
+    pub node_depths_m: Vec<f64>,
+    /// Depth of each element's midpoint.
+    pub element_depths_m: Vec<f64>,
+    /// Static force at each element midpoint: the buoyed weight below it.
+    pub element_static_force_n: Vec<f64>,
+    /// Times of the rows of `element_force_n`.
+    pub force_times_s: Vec<f64>,
+    /// `element_force_n[row][element]`: static plus elastic plus damping force, tension
+    /// positive.
+    pub element_force_n: Vec<Vec<f64>>,
+    /// Envelopes over every step of the run.
+    pub force_min_n: Vec<f64>,
+    pub force_max_n: Vec<f64>,
+}
+
+/// Contact state of a node during a step.
+const FREE: i8 = 2;
+const STUCK: i8 = 0;
+
+/// Solve the tridiagonal system (diag `a`, sub-diagonal `s`) with the rows of stuck nodes
+/// replaced by the identity and zero right-hand side. `x` receives the solution; `l`
+/// and `d` are scratch (multipliers and pivots). An error if a pivot is not positive.
+fn solve_masked(
+    a: &[f64],
+    s: &[f64],
+    mode: &[i8],
+    rhs: &[f64],
+    x: &mut [f64],
+    l: &mut [f64],
+    d: &mut [f64],
+) -> bool {
+    let n = a.len();
+    // Forward elimination; x holds the forward-substituted right-hand side.
+    for i in 0..n {
+        if mode[i] == STUCK {
+            d[i] = 1.0;
+            x[i] = 0.0;
+            if i > 0 {
+                l[i - 1] = 0.0;
+            }
+            continue;
+        }
+        let mut p = a[i];
+        let mut y = rhs[i];
+        if i > 0 && mode[i - 1] != STUCK {
+            let li = s[i - 1] / d[i - 1];
+            l[i - 1] = li;
+            p -= li * s[i - 1];
+            y -= li * x[i - 1];
+        } else if i > 0 {
+            l[i - 1] = 0.0;
+        }
+        if !(p > 0.0 && p.is_finite()) {
+            return false;
+        }
+        d[i] = p;
+        x[i] = y;
+    }
+    // Back substitution: x_i = y_i / d_i - l_i x_{i+1} (l_i = s_i / d_i couples row i+1).
+    x[n - 1] /= d[n - 1];
+    for i in (0..n - 1).rev() {
+        x[i] = x[i] / d[i] - l[i] * x[i + 1];
+        if mode[i] == STUCK {
+            x[i] = 0.0;
+        }
+    }
+    true
+}
+
+/// Values of one output row.
+struct Row {
+    t: f64,
+    x: f64,
+    y: f64,
+    vx: f64,
+    vy: f64,
+    ax: f64,
+    ay: f64,
+    hook: f64,
+    tension_top: f64,
+    tension_bottom: f64,
+    guide: f64,
+    wall: f64,
+    mud: f64,
+    command: f64,
+    top_stuck: bool,
+    bha_stuck: bool,
+    gel_broken: bool,
+}
+
+fn record(model: &TwoMass, ps: &mut Summary, tr: &mut Trace, r: &Row) {
+    let (p, p_inertia, bhp) = model.bottom_hole_pressure_pa(r.y, r.vy, r.ay, r.bha_stuck);
+    let emw = model.equivalent_mud_weight(bhp, r.y);
+    if r.hook > ps.peak_hook_load_n {
+        ps.peak_hook_load_n = r.hook;
+        ps.peak_hook_load_time_s = r.t;
+    }
+    ps.min_hook_load_n = ps.min_hook_load_n.min(r.hook);
+    ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-(p + p_inertia));
+    ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p + p_inertia);
+    ps.min_bottom_hole_pressure_pa = ps.min_bottom_hole_pressure_pa.min(bhp);
+    ps.max_bottom_hole_pressure_pa = ps.max_bottom_hole_pressure_pa.max(bhp);
+    ps.min_equivalent_mud_weight_kg_m3 = ps.min_equivalent_mud_weight_kg_m3.min(emw);
+    ps.max_equivalent_mud_weight_kg_m3 = ps.max_equivalent_mud_weight_kg_m3.max(emw);
+    ps.peak_top_acceleration_m_s2 = ps.peak_top_acceleration_m_s2.max(r.ax.abs());
+    ps.peak_bha_acceleration_m_s2 = ps.peak_bha_acceleration_m_s2.max(r.ay.abs());
+    ps.peak_top_speed_m_s = ps.peak_top_speed_m_s.max(r.vx.abs());
+    ps.peak_bha_speed_m_s = ps.peak_bha_speed_m_s.max(r.vy.abs());
+    ps.peak_tension_top_n = ps.peak_tension_top_n.max(r.tension_top);
+    ps.peak_tension_bottom_n = ps.peak_tension_bottom_n.max(r.tension_bottom);
+    ps.min_tension_bottom_n = ps.min_tension_bottom_n.min(r.tension_bottom);
+    tr.t_s.push(r.t);
+    tr.x_m.push(r.x);
+    tr.y_m.push(r.y);
+    tr.vx_m_s.push(r.vx);
+    tr.vy_m_s.push(r.vy);
+    tr.ax_m_s2.push(r.ax);
+    tr.ay_m_s2.push(r.ay);
+    tr.hook_load_n.push(r.hook);
+    tr.tension_top_n.push(r.tension_top);
+    tr.tension_bottom_n.push(r.tension_bottom);
+    tr.guide_friction_n.push(r.guide);
+    tr.bha_friction_n.push(r.wall);
+    tr.mud_force_n.push(r.mud);
+    tr.swab_pressure_pa.push(p);
+    tr.inertial_pressure_pa.push(p_inertia);
+    tr.bottom_hole_pressure_pa.push(bhp);
+    tr.equivalent_mud_weight_kg_m3.push(emw);
+    tr.block_command_m.push(r.command);
+    tr.top_stuck.push(r.top_stuck);
+    tr.bha_stuck.push(r.bha_stuck);
+    tr.gel_broken.push(r.gel_broken);
+}
+
+fn empty_summary(model: &TwoMass) -> Summary {
+    Summary {
+        static_stretch_m: model.static_stretch_m(),
+        static_hook_load_n: model.static_hook_load_n(),
+        peak_hook_load_n: f64::NEG_INFINITY,
+        peak_hook_load_time_s: 0.0,
+        min_hook_load_n: f64::INFINITY,
+        bha_breakaway_time_s: None,
+        top_breakaway_time_s: None,
+        max_swab_pressure_pa: 0.0,
+        max_surge_pressure_pa: 0.0,
+        min_bottom_hole_pressure_pa: f64::INFINITY,
+        max_bottom_hole_pressure_pa: f64::NEG_INFINITY,
+        min_equivalent_mud_weight_kg_m3: f64::INFINITY,
+        max_equivalent_mud_weight_kg_m3: f64::NEG_INFINITY,
+        peak_top_acceleration_m_s2: 0.0,
+        peak_bha_acceleration_m_s2: 0.0,
+        peak_top_speed_m_s: 0.0,
+        peak_bha_speed_m_s: 0.0,
+        peak_tension_top_n: f64::NEG_INFINITY,
+        peak_tension_bottom_n: f64::NEG_INFINITY,
+        min_tension_bottom_n: f64::INFINITY,
+        final_x_m: 0.0,
+        final_y_m: 0.0,
+        energy_input_j: 0.0,
+        energy_dissipated_j: 0.0,
+        energy_balance_error_j: 0.0,
+        bha_stick_slip_transitions: 0,
+        switching_events: 0,
+        steps_accepted: 0,
+        steps_rejected: 0,
+    }
+}
+
+/// The default step: min over elements of h / c, c = sqrt(EA / m).
+pub fn courant_time_step_s(mesh: &StringMesh) -> f64 {
+    (0..mesh.element_count())
+        .map(|e| {
+            let c = (mesh.element_ea_n[e] / mesh.element_mass_per_length_kg_m[e]).sqrt();
+            mesh.element_lengths_m[e] / c
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Run a validated scenario on the finite-element string from rest. `progress` receives
+/// the simulated fraction (0..1).
+pub fn simulate_distributed(
+    s: &Scenario,
+    settings: &DistributedSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<DistributedRun, DistributedRunError> {
+    let model = TwoMass::new(s);
+    let mesh = StringMesh::new(s, settings.mesh, settings.mass_model)?;
+    let n = mesh.node_count();
+    let ne = mesh.element_count();
+    let last = n - 1;
+    let g = crate::GRAVITY_M_S2;
+    let bf = StringMasses::new(s).buoyancy_factor;
+    let w_static = model.static_hook_load_n();
+    let alpha = if model.stiffness_n_m > 0.0 {
+        model.damping_n_s_m / model.stiffness_n_m
+    } else {
+        0.0
+    };
+
+    // Time grid.
+    let t_end = s.solver.duration_s;
+    let dt_out = s.solver.output_interval_s;
+    let dt_req = settings
+        .time_step_s
+        .unwrap_or_else(|| courant_time_step_s(&mesh));
+    if !(dt_req > 0.0 && dt_req.is_finite()) {
+        return Err(DistributedRunError::InvalidTimeStep(dt_req));
+    }
+    let steps_per_out = ((dt_out / dt_req) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    let dt = dt_out / steps_per_out as f64;
+    let n_out = (t_end / dt_out * (1.0 + 1e-12)).floor() as usize;
+    let n_steps = n_out * steps_per_out;
+    let rows_per_force = ((n_out + 1) * ne).div_ceil(MAX_FORCE_VALUES).max(1);
+
+    // Weights, static forces, contacts.
+    let elem_w: Vec<f64> = (0..ne)
+        .map(|e| mesh.element_mass_per_length_kg_m[e] * mesh.element_lengths_m[e] * g * bf)
+        .collect();
+    let mut node_w = vec![0.0; n];
+    for &(node, m) in &mesh.point_masses {
+        node_w[node] += m * g * bf;
+    }
+    // Weight hanging below each node (point mass on it included), and at element midpoints.
+    let mut below_node = vec![0.0; n];
+    let mut acc = 0.0;
+    for i in (0..n).rev() {
+        acc += node_w[i];
+        if i < ne {
+            acc += elem_w[i];
+        }
+        below_node[i] = acc;
+    }
+    let static_mid: Vec<f64> = (0..ne)
+        .map(|e| below_node[e + 1] + 0.5 * elem_w[e])
+        .collect();
+    let element_depths_m: Vec<f64> = (0..ne)
+        .map(|e| 0.5 * (mesh.node_depths_m[e] + mesh.node_depths_m[e + 1]))
+        .collect();
+    let pipe_elements = mesh.sections[0].elements;
+    // Static tension at the pipe's top and bottom ends (excludes node 0's own weight).
+    let static_top = below_node[0] - node_w[0];
+    let static_bottom = below_node[pipe_elements];
+    let (mu_s, mu_k) = (
+        s.friction.static_coefficient,
+        s.friction.kinetic_coefficient,
+    );
+    let mut normal = vec![0.0; n];
+    for e in 0..ne {
+        let nf = wellbore_normal_force(s.friction.normal_force, elem_w[e], s.well.inclination_rad);
+        normal[e] += 0.5 * nf;
+        normal[e + 1] += 0.5 * nf;
+    }
+    for i in 0..n {
+        normal[i] +=
+            wellbore_normal_force(s.friction.normal_force, node_w[i], s.well.inclination_rad);
+    }
+    let wall_s: Vec<f64> = normal.iter().map(|nf| mu_s * nf).collect();
+    let wall_k: Vec<f64> = normal.iter().map(|nf| mu_k * nf).collect();
+    let mut lim_s = wall_s.clone();
+    let mut lim_k = wall_k.clone();
+    lim_s[0] += model.guide.static_limit_n;
+    lim_k[0] += model.guide.kinetic_n;
+    let mud_static = |broken: bool| {
+        if broken {
+            model.swab.yield_force_n()
+        } else {
+            model.swab.gel_force_n().max(model.swab.yield_force_n())
+        }
+    };
+    let mut gel_broken = false;
+    lim_s[last] += mud_static(false);
+    lim_k[last] += model.swab.yield_force_n();
+    let is_contact = |i: usize, ls: &[f64], lk: &[f64]| ls[i] > 0.0 || lk[i] > 0.0;
+
+    // Matrices: A_base = M + (dt alpha / 2 + dt^2 / 4) K.
+    let beta = 0.5 * dt * alpha + 0.25 * dt * dt;
+    let kd = &mesh.stiffness.diag;
+    let ks = &mesh.stiffness.sub;
+    let md = &mesh.mass.diag;
+    let ms = &mesh.mass.sub;
+    let base_d: Vec<f64> = (0..n).map(|i| md[i] + beta * kd[i]).collect();
+    let base_s: Vec<f64> = (0..n - 1).map(|i| ms[i] + beta * ks[i]).collect();
+
+    // Buffers.
+    let mut u = vec![0.0; n];
+    let mut v = vec![0.0; n];
+    let mut v1 = vec![0.0; n];
+    let mut w = vec![0.0; n];
+    let mut b = vec![0.0; n];
+    let mut rhs = vec![0.0; n];
+    let mut ad = base_d.clone();
+    let mut lbuf = vec![0.0; n.saturating_sub(1).max(1)];
+    let mut dbuf = vec![0.0; n];
+    let mut r = vec![0.0; n];
+    let mut mode = vec![FREE; n];
+    let mut prev_mode = vec![FREE; n];
+    for i in 0..n {
+        if is_contact(i, &lim_s, &lim_k) {
+            mode[i] = STUCK;
+            prev_mode[i] = STUCK;
+        }
+    }
+    let mut fe = vec![0.0; ne];
+    let mut force_min_n = static_mid.clone();
+    let mut force_max_n = static_mid.clone();
+    let mut max_time = vec![0.0; ne];
+    let mut min_time = vec![0.0; ne];
+
+    let mut summary = empty_summary(&model);
+    let mut trace = Trace::default();
+    let mut force_times_s = Vec::with_capacity(n_out / rows_per_force + 1);
+    let mut element_force_n: Vec<Vec<f64>> = Vec::with_capacity(n_out / rows_per_force + 1);
+    let hook_at = |t: f64, x: f64, vx: f64| model.hoist.force(t, x, vx);
+
+    // Initial row.
+    record(
+        &model,
+        &mut summary,
+        &mut trace,
+        &Row {
+            t: 0.0,
+            x: 0.0,
+            y: 0.0,
+            vx: 0.0,
+            vy: 0.0,
+            ax: 0.0,
+            ay: 0.0,
+            hook: hook_at(0.0, 0.0, 0.0),
+            tension_top: static_top,
+            tension_bottom: static_bottom,
+            guide: 0.0,
+            wall: 0.0,
+            mud: 0.0,
+            command: model.hoist.command_m(0.0),
+            top_stuck: mode[0] == STUCK,
+            bha_stuck: mode[last] == STUCK,
+            gel_broken,
+        },
+    );
+    force_times_s.push(0.0);
+    element_force_n.push(static_mid.clone());
+
+    let (mut e_input, mut e_diss) = (0.0, 0.0);
+    let mut max_iter = 0usize;
+    let mut last_progress = 0.0;
+    let mut out_row = 0usize;
+    for step in 1..=n_steps {
+        let t0 = (step - 1) as f64 * dt;
+        let tm = t0 + 0.5 * dt;
+        let t1 = step as f64 * dt;
+        // Right-hand side without contacts: M v0 - dt K (u0 + (dt/4 + alpha/2) v0).
+        let cw = 0.25 * dt + 0.5 * alpha;
+        for i in 0..n {
+            w[i] = u[i] + cw * v[i];
+        }
+        for i in 0..n {
+            let mut mv = md[i] * v[i];
+            let mut kw = kd[i] * w[i];
+            if i > 0 {
+                mv += ms[i - 1] * v[i - 1];
+                kw += ks[i - 1] * w[i - 1];
+            }
+            if i + 1 < n {
+                mv += ms[i] * v[i + 1];
+                kw += ks[i] * w[i + 1];
+            }
+            b[i] = mv - dt * kw;
+        }
+        ad[0] = base_d[0];
+        ad[last] = base_d[last];
+        // Hoist at node 0.
+        let (xd, vd) = match &model.hoist {
+            Hoist::Line { drive, profile } => {
+                let (xd, vd, _) = profile.command(tm);
+                let kh = drive.stiffness(xd);
+                let ch = drive.damping_n_s_m;
+                let g0 = drive.force(0.0, 0.0, xd, vd) - w_static;
+                ad[0] += 0.25 * dt * dt * kh + 0.5 * dt * ch;
+                b[0] += dt * (g0 - kh * (u[0] + 0.25 * dt * v[0]) - 0.5 * ch * v[0]);
+                (xd, vd)
+            }
+            Hoist::Force(table) => {
+                b[0] += dt * (table.force(tm) - w_static);
+                (0.0, 0.0)
+            }
+        };
+        // Swab force at the last node, linearised about its velocity at the step start.
+        let vb = v[last];
+        let f0 = model.swab.viscous_force_n(vb);
+        let dir = if vb < 0.0 { -1.0 } else { 1.0 };
+        let dv = dir * (1e-4 + 1e-3 * vb.abs());
+        let slope = ((model.swab.viscous_force_n(vb + dv) - f0) / dv).min(0.0);
+        ad[last] += -0.5 * dt * slope;
+        b[last] += dt * (f0 - 0.5 * slope * vb);
+
+        // Active-set iteration.
+        for i in 0..n {
+            if mode[i] != FREE {
+                mode[i] = if v[i] > 0.0 {
+                    1
+                } else if v[i] < 0.0 {
+                    -1
+                } else {
+                    STUCK
+                };
+            }
+        }
+        let mut iter = 0usize;
+        loop {
+            iter += 1;
+            if iter > MAX_CONTACT_ITERATIONS {
+                return Err(SimulationError::NoConsistentContact { t_s: t0 }.into());
+            }
+            for i in 0..n {
+                rhs[i] = b[i];
+                if mode[i] == 1 || mode[i] == -1 {
+                    rhs[i] -= dt * lim_k[i] * f64::from(mode[i]);
+                }
+            }
+            if !solve_masked(&ad, &base_s, &mode, &rhs, &mut v1, &mut lbuf, &mut dbuf) {
+                return Err(SimulationError::StepFailed {
+                    t_s: t0,
+                    reason: "the effective matrix is not positive definite".into(),
+                }
+                .into());
+            }
+            let mut changed = false;
+            for i in 0..n {
+                match mode[i] {
+                    FREE => {}
+                    STUCK => {
+                        let mut av = 0.0;
+                        if i > 0 {
+                            av += base_s[i - 1] * v1[i - 1];
+                        }
+                        if i + 1 < n {
+                            av += base_s[i] * v1[i + 1];
+                        }
+                        let hold = (av - b[i]) / dt;
+                        r[i] = hold;
+                        if hold.abs() > lim_s[i] {
+                            mode[i] = if hold > 0.0 { -1 } else { 1 };
+                            changed = true;
+                        }
+                    }
+                    d => {
+                        r[i] = -lim_k[i] * f64::from(d);
+                        if v1[i] * f64::from(d) < 0.0 {
+                            mode[i] = STUCK;
+                            changed = true;
+                        }
+                    }
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        max_iter = max_iter.max(iter);
+
+        // Update, energy.
+        let mut work_contacts = 0.0;
+        for i in 0..n {
+            let du = 0.5 * dt * (v[i] + v1[i]);
+            if mode[i] != FREE {
+                work_contacts += r[i] * du;
+            } else {
+                r[i] = 0.0;
+            }
+            // w: mid-step velocity, for the damping dissipation.
+            w[i] = 0.5 * (v[i] + v1[i]);
+            u[i] += du;
+        }
+        let du0 = 0.5 * dt * (v[0] + v1[0]);
+        let du_last = 0.5 * dt * (v[last] + v1[last]);
+        let x_mid = u[0] - 0.5 * du0;
+        let hook_mid = match &model.hoist {
+            Hoist::Line { drive, .. } => drive.force(x_mid, w[0], xd, vd),
+            Hoist::Force(table) => table.force(tm),
+        };
+        let mud_mid = f0 + slope * (w[last] - vb);
+        e_input += hook_mid * du0;
+        e_diss +=
+            dt * alpha * mesh.stiffness.quadratic_form(&w) - work_contacts - mud_mid * du_last;
+        let ax = (v1[0] - v[0]) / dt;
+        let ay = (v1[last] - v[last]) / dt;
+        std::mem::swap(&mut v, &mut v1);
+
+        // Contact transitions.
+        for i in 0..n {
+            if mode[i] != FREE && (mode[i] == STUCK) != (prev_mode[i] == STUCK) {
+                summary.switching_events += 1;
+                if i == last {
+                    summary.bha_stick_slip_transitions += 1;
+                }
+            }
+        }
+        if mode[0] != STUCK && summary.top_breakaway_time_s.is_none() && v[0] != 0.0 {
+            summary.top_breakaway_time_s = Some(t0);
+        }
+        if mode[last] != STUCK && summary.bha_breakaway_time_s.is_none() && v[last] != 0.0 {
+            summary.bha_breakaway_time_s = Some(t0);
+        }
+        if prev_mode[last] == STUCK && mode[last] != STUCK && !gel_broken {
+            gel_broken = true;
+            lim_s[last] = wall_s[last] + mud_static(true);
+        }
+        prev_mode.copy_from_slice(&mode);
+
+        // Element forces and envelopes.
+        for e in 0..ne {
+            let k = -ks[e];
+            let f = static_mid[e] + k * ((u[e] - u[e + 1]) + alpha * (v[e] - v[e + 1]));
+            fe[e] = f;
+            if f > force_max_n[e] {
+                force_max_n[e] = f;
+                max_time[e] = t1;
+            }
+            if f < force_min_n[e] {
+                force_min_n[e] = f;
+                min_time[e] = t1;
+            }
+        }
+
+        if step % steps_per_out == 0 {
+            out_row += 1;
+            let wall_part = |i: usize| match mode[i] {
+                FREE => 0.0,
+                STUCK => {
+                    if lim_s[i] > 0.0 {
+                        r[i] * wall_s[i] / lim_s[i]
+                    } else {
+                        0.0
+                    }
+                }
+                d => -wall_k[i] * f64::from(d),
+            };
+            let wall_total: f64 = (0..n).map(wall_part).sum();
+            let top_dyn = -ks[0] * ((u[0] - u[1]) + alpha * (v[0] - v[1]));
+            let pe = pipe_elements - 1;
+            let bottom_dyn = -ks[pe] * ((u[pe] - u[pe + 1]) + alpha * (v[pe] - v[pe + 1]));
+            record(
+                &model,
+                &mut summary,
+                &mut trace,
+                &Row {
+                    t: t1,
+                    x: u[0],
+                    y: u[last],
+                    vx: v[0],
+                    vy: v[last],
+                    ax,
+                    ay,
+                    hook: hook_at(t1, u[0], v[0]),
+                    tension_top: static_top + top_dyn,
+                    tension_bottom: static_bottom + bottom_dyn,
+                    guide: r[0] - wall_part(0),
+                    wall: wall_total,
+                    mud: r[last] - wall_part(last) + mud_mid,
+                    command: model.hoist.command_m(t1),
+                    top_stuck: mode[0] == STUCK,
+                    bha_stuck: mode[last] == STUCK,
+                    gel_broken,
+                },
+            );
+            if out_row % rows_per_force == 0 {
+                force_times_s.push(t1);
+                element_force_n.push(fe.clone());
+            }
+        }
+        let frac = t1 / t_end;
+        if frac - last_progress >= 0.01 {
+            last_progress = frac;
+            progress(frac);
+        }
+    }
+    progress(1.0);
+
+    summary.steps_accepted = n_steps;
+    summary.final_x_m = u[0];
+    summary.final_y_m = u[last];
+    summary.energy_input_j = e_input;
+    summary.energy_dissipated_j = e_diss;
+    let e_end = 0.5 * mesh.mass.quadratic_form(&v)
+        + 0.5 * mesh.stiffness.quadratic_form(&u)
+        + w_static * u[0];
+    summary.energy_balance_error_j = e_end - (e_input - e_diss);
+    // The first element holding the largest (smallest) force.
+    let mut peak = (force_max_n[0], 0usize, max_time[0]);
+    let mut low = (force_min_n[0], 0usize, min_time[0]);
+    for e in 1..ne {
+        if force_max_n[e] > peak.0 {
+            peak = (force_max_n[e], e, max_time[e]);
+        }
+        if force_min_n[e] < low.0 {
+            low = (force_min_n[e], e, min_time[e]);
+        }
+    }
+    let static_at_peak = static_mid[peak.1];
+    let force = ForcePeak {
+        peak_force_n: peak.0,
+        peak_depth_m: element_depths_m[peak.1],
+        peak_time_s: peak.2,
+        static_force_n: static_at_peak,
+        dynamic_to_static_ratio: peak.0 / static_at_peak,
+        min_force_n: low.0,
+        min_depth_m: element_depths_m[low.1],
+        min_time_s: low.2,
+    };
+    Ok(DistributedRun {
+        trace,
+        summary: DistributedSummary {
+            run: summary,
+            force,
+            time_step_s: dt,
+            nodes: n,
+            elements: ne,
+            force_interval_s: dt_out * rows_per_force as f64,
+            max_contact_iterations: max_iter,
+        },
+        node_depths_m: mesh.node_depths_m.clone(),
+        element_depths_m,
+        element_static_force_n: static_mid,
+        force_times_s,
+        element_force_n,
+        force_min_n,
+        force_max_n,
+    })
+}

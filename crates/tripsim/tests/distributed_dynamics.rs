@@ -1,0 +1,339 @@
+//! Time-domain finite-element string (`distributed_dynamics`): rest, the impedance of a
+//! stress wave and its travel time, the discrete energy balance, convergence to the
+//! two-mass model with one element, and the default case.
+//!
+//! Run `cargo test -p tripsim --test distributed_dynamics -- --nocapture` to see the numbers.
+
+use tripsim::distributed::{MassModel, Mesh, StringMesh};
+use tripsim::distributed_dynamics::{
+    courant_time_step_s, simulate_distributed, DistributedRun, DistributedSettings,
+};
+use tripsim::geometry::ring_area;
+use tripsim::rheology::{FlowModel, Rheology};
+use tripsim::scenario::{HoistInput, NormalForceModel, Scenario};
+use tripsim::simulation::simulate;
+use tripsim::two_mass::TwoMass;
+
+const PAPER: &str = include_str!("../../../examples/paper-4500m.toml");
+
+fn paper() -> Scenario {
+    Scenario::from_toml_str(PAPER).expect("the default scenario is valid")
+}
+
+fn run(s: &Scenario, mesh: Mesh, dt: Option<f64>) -> DistributedRun {
+    let settings = DistributedSettings {
+        mesh,
+        mass_model: MassModel::Consistent,
+        time_step_s: dt,
+    };
+    simulate_distributed(s, &settings, &mut |_| {}).expect("distributed run")
+}
+
+/// No wall friction (vertical hole), no guide friction, no gel or yield stress, no damping.
+fn quiet(mut s: Scenario) -> Scenario {
+    s.well.inclination_rad = 0.0;
+    s.friction.normal_force = NormalForceModel::Inclination;
+    s.rig.guide_normal_force_n = 0.0;
+    s.mud.gel_strength_pa = 0.0;
+    s.mud.rheology = Rheology::Bingham {
+        plastic_viscosity_pa_s: 0.016,
+        yield_point_pa: 0.0,
+    };
+    s.damping.viscous_coefficient_n_s_m = 0.0;
+    s.damping.loss_factor = 0.0;
+    s
+}
+
+/// The BHA as a point mass at the bit: one uniform section of drill pipe.
+fn with_tip(mut s: Scenario, tip_kg: f64) -> Scenario {
+    s.string.bha[0].length_m = 0.0;
+    s.string.bha[0].mass_kg = tip_kg;
+    s
+}
+
+#[test]
+fn rest_stays_at_rest() {
+    let mut s = paper();
+    if let HoistInput::BlockSpeed { start_s, .. } = &mut s.hoist {
+        *start_s = 100.0;
+    }
+    s.solver.duration_s = 2.0;
+    s.solver.output_interval_s = 0.05;
+    let r = run(&s, Mesh::Elements(20), None);
+    let max_x = r
+        .trace
+        .x_m
+        .iter()
+        .chain(&r.trace.y_m)
+        .fold(0.0f64, |a, v| a.max(v.abs()));
+    let mut max_df = 0.0f64;
+    for row in &r.element_force_n {
+        for (f, f0) in row.iter().zip(&r.element_static_force_n) {
+            max_df = max_df.max((f - f0).abs());
+        }
+    }
+    let hook = r.summary.run.static_hook_load_n;
+    eprintln!(
+        "rest: {} steps of {:.3e} s, max |x|,|y| = {max_x:e} m, max |F - F_static| = {max_df:e} N \
+         (hook {hook:.1} N), top element static {:.1} N",
+        r.summary.run.steps_accepted, r.summary.time_step_s, r.element_static_force_n[0]
+    );
+    assert_eq!(max_x, 0.0);
+    assert!(max_df <= 1e-9 * hook, "{max_df}");
+    assert!(r.trace.bha_stuck.iter().all(|&b| b) && r.trace.top_stuck.iter().all(|&b| b));
+    // The static force at the top element is the buoyed weight below its midpoint.
+    let two = TwoMass::new(&s);
+    let below = two.pipe_weight_n + two.bha_weight_n;
+    assert!(r.element_static_force_n[0] < below && r.element_static_force_n[0] > 0.97 * below);
+    assert!(r.summary.run.energy_balance_error_j.abs() < 1e-6);
+}
+
+#[test]
+fn velocity_step_travels_at_the_wave_speed_with_the_impedance_force() {
+    // A uniform 4500 m pipe, nothing at the bit, no friction or damping, a platform of
+    // 1e9 kg kicked by a one-step force pulse to dv = 0.1 m/s: the platform then moves at
+    // constant speed (the string's reaction slows it by 2e-4 in a second).
+    let mut s = with_tip(quiet(paper()), 0.0);
+    s.rig.topdrive_mass_kg = 1e9;
+    s.rig.block_mass_kg = 0.0;
+    s.rig.hook_mass_kg = 0.0;
+    s.mud.rheology = Rheology::Newtonian {
+        viscosity_pa_s: 1e-6,
+    };
+    let mesh = StringMesh::new(&s, Mesh::Elements(200), MassModel::Consistent).unwrap();
+    let dt = courant_time_step_s(&mesh);
+    let w = TwoMass::new(&s).static_hook_load_n();
+    let dv = 0.1;
+    let p = dv * 1e9 / dt;
+    s.hoist = HoistInput::Force {
+        table: vec![(0.0, w + p), (dt, w + p), (dt * 1.000001, w), (100.0, w)],
+    };
+    s.solver.output_interval_s = dt;
+    s.solver.duration_s = 1.6;
+    let r = run(&s, Mesh::Elements(200), Some(dt));
+    let l = s.pipe_length_m();
+    let m = s.string.pipe_mass_per_length_kg_m;
+    let ea = s.string.youngs_modulus_pa
+        * ring_area(
+            s.string.pipe_outer_diameter_m,
+            s.string.pipe_inner_diameter_m,
+        );
+    let c = (ea / m).sqrt();
+    let z = (ea * m).sqrt();
+    let ne = r.element_depths_m.len();
+    let mid = ne / 2;
+    let depth = r.element_depths_m[mid];
+    let times = &r.force_times_s;
+    let df: Vec<f64> = r
+        .element_force_n
+        .iter()
+        .map(|row| row[mid] - r.element_static_force_n[mid])
+        .collect();
+    // Plateau between the front's passage and the reflection's return.
+    let (ta, tb) = (depth / c + 0.1, (2.0 * l - depth) / c - 0.05);
+    let window: Vec<usize> = (0..times.len())
+        .filter(|&k| times[k] > ta && times[k] < tb)
+        .collect();
+    let plateau = window.iter().map(|&k| df[k]).sum::<f64>() / window.len() as f64;
+    let v_top = window.iter().map(|&k| r.trace.vx_m_s[k]).sum::<f64>() / window.len() as f64;
+    let expect = z * v_top;
+    // Front: first time the force passes half the plateau; the pulse acts over the first
+    // step, so the front leaves the top at about dt/2.
+    let k_half = (0..df.len()).find(|&k| df[k] > 0.5 * plateau).unwrap();
+    let t_arr = times[k_half];
+    let t_exp = depth / c + 0.5 * dt;
+    // At the free bit the velocity doubles when the front arrives.
+    let k_bit = (0..r.trace.len())
+        .find(|&k| r.trace.vy_m_s[k] > v_top)
+        .unwrap();
+    let t_bit = r.trace.t_s[k_bit];
+    let t_bit_exp = l / c + 0.5 * dt;
+    eprintln!(
+        "impedance: c = {c:.1} m/s, Z = {z:.1} N s/m, dt = {dt:.4e} s, v_top = {v_top:.6} m/s; \
+         plateau at {depth:.1} m: {plateau:.1} N vs Z v = {expect:.1} N ({:+.3} %); arrival \
+         {t_arr:.5} s vs {t_exp:.5} s ({:+.2} dt); bit velocity doubles at {t_bit:.5} s vs \
+         {t_bit_exp:.5} s ({:+.2} dt)",
+        100.0 * (plateau / expect - 1.0),
+        (t_arr - t_exp) / dt,
+        (t_bit - t_bit_exp) / dt
+    );
+    assert!((v_top / dv - 1.0).abs() < 2e-3);
+    assert!((plateau / expect - 1.0).abs() < 0.015);
+    assert!((t_arr - t_exp).abs() <= 3.0 * dt);
+    assert!((t_bit - t_bit_exp).abs() <= 3.0 * dt);
+}
+
+#[test]
+fn energy_balances_with_and_without_dissipation() {
+    let mut s = quiet(paper());
+    s.solver.duration_s = 12.0;
+    // Laminar flow law: a vanishing viscosity leaves no mud drag (the turbulent friction
+    // factors would keep a drag proportional to the density).
+    s.mud.rheology = Rheology::Newtonian {
+        viscosity_pa_s: 1e-9,
+    };
+    s.mud.flow_model = FlowModel::LaminarOnly;
+    let r = run(&s, Mesh::Elements(40), None);
+    let sm = &r.summary.run;
+    eprintln!(
+        "energy (no damping, no friction, inviscid mud): input {:.3} J, dissipated {:.3e} J, \
+         error {:.3e} J",
+        sm.energy_input_j, sm.energy_dissipated_j, sm.energy_balance_error_j
+    );
+    assert!(sm.energy_input_j > 1e4);
+    assert!(sm.energy_dissipated_j.abs() < 1e-6 * sm.energy_input_j);
+    assert!(sm.energy_balance_error_j.abs() < 1e-8 * sm.energy_input_j);
+
+    let mut s = paper();
+    s.solver.duration_s = 12.0;
+    let r = run(&s, Mesh::Elements(40), None);
+    let sm = &r.summary.run;
+    eprintln!(
+        "energy (paper case): input {:.3} J, dissipated {:.3} J, error {:.3e} J, \
+         {} switching events",
+        sm.energy_input_j, sm.energy_dissipated_j, sm.energy_balance_error_j, sm.switching_events
+    );
+    assert!(sm.energy_dissipated_j > 0.01 * sm.energy_input_j);
+    assert!(sm.energy_balance_error_j.abs() < 1e-8 * sm.energy_input_j);
+}
+
+/// Largest differences of x, y and the hook load between a distributed run and the two-mass
+/// trace on the same output times.
+fn trace_difference(r: &DistributedRun, s: &Scenario) -> (f64, f64, f64) {
+    let two = simulate(s, &mut |_| {}).expect("two-mass run");
+    assert_eq!(two.trace.len(), r.trace.len());
+    let mut d = (0.0f64, 0.0f64, 0.0f64);
+    for k in 0..r.trace.len() {
+        assert!((two.trace.t_s[k] - r.trace.t_s[k]).abs() < 1e-9);
+        d.0 = d.0.max((two.trace.x_m[k] - r.trace.x_m[k]).abs());
+        d.1 = d.1.max((two.trace.y_m[k] - r.trace.y_m[k]).abs());
+        d.2 =
+            d.2.max((two.trace.hook_load_n[k] - r.trace.hook_load_n[k]).abs());
+    }
+    d
+}
+
+/// One element with the end masses is the two-mass model. Equality to round-off would need
+/// the same integrator: the two-mass model is integrated by event-driven Dormand-Prince at
+/// a tight tolerance, the distributed one by the trapezoidal rule, whose global error is
+/// O(dt^2): halving dt must divide the difference by about 4. Without contacts the
+/// solution is smooth between the command's corners (which fall on step boundaries).
+#[test]
+fn one_element_converges_to_the_two_mass_model_as_dt_squared() {
+    let mut s = with_tip(quiet(paper()), 20_000.0);
+    s.damping.viscous_coefficient_n_s_m = 2000.0;
+    s.damping.loss_factor = 0.0075;
+    s.solver.duration_s = 12.0;
+    s.solver.output_interval_s = 0.01;
+    s.solver.tolerance = 1e-11;
+    let mut prev: Option<(f64, f64, f64)> = None;
+    for dt in [0.005, 0.0025, 0.00125] {
+        let r = run(&s, Mesh::Elements(1), Some(dt));
+        assert_eq!(r.summary.elements, 1);
+        let d = trace_difference(&r, &s);
+        eprintln!(
+            "one element, dt = {dt}: max |dx| = {:.3e} m, |dy| = {:.3e} m, |dF_hook| = {:.3e} N{}",
+            d.0,
+            d.1,
+            d.2,
+            prev.map_or(String::new(), |p| format!(
+                "; ratios {:.3} {:.3} {:.3}",
+                p.0 / d.0,
+                p.1 / d.1,
+                p.2 / d.2
+            ))
+        );
+        assert!(d.0 < 1e-3 && d.1 < 1e-3);
+        if let Some(p) = prev {
+            for ratio in [p.0 / d.0, p.1 / d.1, p.2 / d.2] {
+                assert!(ratio > 3.5 && ratio < 4.5, "{ratio}");
+            }
+        }
+        prev = Some(d);
+    }
+}
+
+/// With the guide friction and the gel at the bit (vertical hole: no wall friction) the
+/// one-element run follows the two-mass model through the breakaways.
+#[test]
+fn one_element_with_contacts_follows_the_two_mass_model() {
+    let mut s = with_tip(paper(), 20_000.0);
+    s.well.inclination_rad = 0.0;
+    s.solver.duration_s = 12.0;
+    s.solver.output_interval_s = 0.01;
+    let two = simulate(&s, &mut |_| {}).unwrap();
+    let dt = 0.001;
+    let r = run(&s, Mesh::Elements(1), Some(dt));
+    let d = trace_difference(&r, &s);
+    let tb2 = two.summary.bha_breakaway_time_s.unwrap();
+    let tb = r.summary.run.bha_breakaway_time_s.unwrap();
+    let tt2 = two.summary.top_breakaway_time_s.unwrap();
+    let tt = r.summary.run.top_breakaway_time_s.unwrap();
+    eprintln!(
+        "one element with contacts, dt = {dt}: max |dx| = {:.3e} m, |dy| = {:.3e} m, \
+         |dF_hook| = {:.3e} N; breakaway top {tt:.4} vs {tt2:.4} s, BHA {tb:.4} vs {tb2:.4} s; \
+         peak hook {:.1} vs {:.1} N",
+        d.0, d.1, d.2, r.summary.run.peak_hook_load_n, two.summary.peak_hook_load_n
+    );
+    assert!((tt - tt2).abs() <= 2.0 * dt && (tb - tb2).abs() <= 2.0 * dt);
+    assert!(d.0 < 2e-3 && d.1 < 2e-3);
+    assert!(d.2 < 2e-3 * two.summary.static_hook_load_n);
+}
+
+#[test]
+fn default_case_with_10_m_elements() {
+    let s = paper();
+    let r = run(&s, Mesh::ElementLength(10.0), None);
+    let two = simulate(&s, &mut |_| {}).unwrap();
+    let sm = &r.summary;
+    let tb = sm.run.bha_breakaway_time_s.expect("the BHA breaks away");
+    let tb2 = two.summary.bha_breakaway_time_s.unwrap();
+    let tt = sm.run.top_breakaway_time_s.unwrap();
+    let c = (s.string.youngs_modulus_pa
+        * ring_area(
+            s.string.pipe_outer_diameter_m,
+            s.string.pipe_inner_diameter_m,
+        )
+        / s.string.pipe_mass_per_length_kg_m)
+        .sqrt();
+    let travel = s.pipe_length_m() / c;
+    eprintln!(
+        "default case: {} elements, dt = {:.4e} s, {} steps, at most {} contact iterations; \
+         top breakaway {tt:.4} s, wave travel {travel:.4} s, BHA breakaway {tb:.4} s vs \
+         two-mass {tb2:.4} s; peak force {:.1} N at {:.1} m, \
+         t = {:.3} s, static there {:.1} N, ratio {:.4}; min force {:.1} N at {:.1} m; peak hook \
+         {:.1} N vs two-mass {:.1} N; energy in {:.1} J, dissipated {:.1} J, error {:.2e} J; \
+         force table {} x {} every {} s",
+        sm.elements,
+        sm.time_step_s,
+        sm.run.steps_accepted,
+        sm.max_contact_iterations,
+        sm.force.peak_force_n,
+        sm.force.peak_depth_m,
+        sm.force.peak_time_s,
+        sm.force.static_force_n,
+        sm.force.dynamic_to_static_ratio,
+        sm.force.min_force_n,
+        sm.force.min_depth_m,
+        sm.run.peak_hook_load_n,
+        two.summary.peak_hook_load_n,
+        sm.run.energy_input_j,
+        sm.run.energy_dissipated_j,
+        sm.run.energy_balance_error_j,
+        r.element_force_n.len(),
+        sm.elements,
+        sm.force_interval_s
+    );
+    assert_eq!(r.trace.len(), two.trace.len());
+    assert!((r.trace.t_s.last().unwrap() - s.solver.duration_s).abs() < 1e-9);
+    // The bit cannot move before the front from the platform's breakaway reaches it. It
+    // then breaks away earlier than the two-mass BHA: its contact holds only its own share
+    // of the wall friction (plus the gel), while the two-mass model lumps the whole string's
+    // wall friction at the BHA (about 34 kN more here); see the report.
+    assert!(tb >= tt + 0.95 * travel);
+    assert!((tb - tb2).abs() <= 0.5);
+    assert!(sm.force.peak_depth_m <= 0.05 * s.well.depth_m);
+    assert!(sm.force.dynamic_to_static_ratio > 1.0);
+    assert!(r.element_force_n.len() * sm.elements <= 2_000_000 + sm.elements);
+    assert!(sm.run.energy_balance_error_j.abs() < 1e-8 * sm.run.energy_input_j);
+}
