@@ -140,6 +140,21 @@ pub fn write_distributed_run(
         )?;
         let kn = |v: &[f64]| v.iter().map(|f| f / 1e3).collect::<Vec<f64>>();
         let (max_kn, min_kn) = (kn(&run.force_max_n), kn(&run.force_min_n));
+        let st = &scenario.string;
+        let capacity = st.yield_strength_pa.map(|y| {
+            let cap = tripsim::geometry::pipe_body_tensile_capacity_n(
+                y,
+                st.pipe_outer_diameter_m,
+                st.pipe_inner_diameter_m,
+            );
+            (
+                cap / 1e3,
+                format!(
+                    "drill-pipe body tensile capacity ({:.0} kN, new pipe)",
+                    cap / 1e3
+                ),
+            )
+        });
         write_figure(
             dir,
             &Figure {
@@ -153,6 +168,7 @@ pub fn write_distributed_run(
                 top_label: "largest force",
                 bottom_label: "least force",
                 marker: None,
+                level: capacity.as_ref().map(|(v, label)| (*v, label.as_str())),
             },
         )
     })
@@ -258,6 +274,7 @@ pub fn write_modes(out: &Path, modes: &tripsim::distributed::Modes) -> Result<()
                     top_label: &la,
                     bottom_label: &lb,
                     marker: None,
+                    level: None,
                 },
             )?;
         }
@@ -311,6 +328,7 @@ pub fn write_envelope(out: &Path, env: &tripsim::trip_speeds::Envelope) -> Resul
                 top_label: "pulling out (swab vs pore pressure + margin)",
                 bottom_label: "running in (surge vs fracture pressure - margin)",
                 marker: None,
+                level: None,
             },
         )
     })
@@ -457,6 +475,7 @@ fn write_pressure_figure(dir: &Path, scenario: &Scenario, sim: &Simulation) -> R
             top_label: "bottom-hole pressure",
             bottom_label: limit_label,
             marker,
+            level: None,
         },
     )
     .context("cannot draw pressure")
@@ -483,6 +502,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             top_label: "top: topdrive x",
             bottom_label: "bottom: BHA y",
             marker,
+            level: None,
         },
         Figure {
             file_stem: "velocity",
@@ -495,6 +515,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             top_label: "top: topdrive x'",
             bottom_label: "bottom: BHA y'",
             marker,
+            level: None,
         },
         Figure {
             file_stem: "acceleration",
@@ -507,6 +528,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             top_label: "top: topdrive x''",
             bottom_label: "bottom: BHA y''",
             marker,
+            level: None,
         },
         Figure {
             file_stem: "tension",
@@ -519,6 +541,7 @@ fn write_figures(dir: &Path, sim: &Simulation) -> Result<()> {
             top_label: "top of the pipe (below the topdrive)",
             bottom_label: "bottom of the pipe (on the BHA)",
             marker,
+            level: None,
         },
     ];
     for f in &figures {

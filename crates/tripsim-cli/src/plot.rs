@@ -39,6 +39,9 @@ pub struct Figure<'a> {
     pub bottom_label: &'a str,
     /// Optional vertical marker, e.g. the BHA breakaway time, drawn as a dashed vertical line with this legend text.
     pub marker: Option<(f64, &'a str)>,
+    /// Optional horizontal level, e.g. a load capacity, drawn as a dashed line with this
+    /// legend text.
+    pub level: Option<(f64, &'a str)>,
 }
 
 /// Size of both the PNG (pixels) and the SVG (user units).
@@ -61,6 +64,7 @@ const LEGEND_SAMPLE: u32 = 48;
 const TOP_COLOR: RGBColor = RGBColor(31, 119, 180); // blue
 const BOTTOM_COLOR: RGBColor = RGBColor(214, 39, 40); // red
 const MARKER_COLOR: RGBColor = RGBColor(40, 40, 40); // near black, dashed
+const LEVEL_COLOR: RGBColor = RGBColor(230, 120, 0); // orange, dashed
 
 /// Write DIR/<stem>.png (1200x700 px) and DIR/<stem>.svg for the figure. Errors (I/O, drawing, empty or
 /// mismatched series, non-finite values) are returned, never panics.
@@ -159,10 +163,17 @@ impl Prepared {
         }
         let x = axis_range(t_min, t_max, 0.0, 1.0)?;
 
+        let level = figure.level.map(|(v, _)| v);
+        if let Some(v) = level {
+            if !v.is_finite() {
+                bail!("non-finite level {v}");
+            }
+        }
         let (y_min, y_max) = figure
             .top
             .iter()
             .chain(figure.bottom)
+            .chain(level.iter())
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
                 (lo.min(v), hi.max(v))
             });
@@ -617,6 +628,23 @@ fn render<DB: DrawingBackend>(
             });
     }
 
+    if let Some((v, text)) = figure.level {
+        let (x0, x1) = (chart.x_range().start, chart.x_range().end);
+        let level_style = line_style(LEVEL_COLOR);
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(x0, v), (x1, v)],
+                12,
+                7,
+                level_style,
+            ))
+            .map_err(draw_err)?
+            .label(text)
+            .legend(move |(x, y)| {
+                DashedPathElement::new(vec![(x, y), (x + sample_len, y)], 9, 5, level_style)
+            });
+    }
+
     chart
         .configure_series_labels()
         .position(legend_position)
@@ -658,6 +686,7 @@ mod tests {
             top_label: "top (platform) x",
             bottom_label: "bottom (BHA) y",
             marker: Some((2.3, "BHA breakaway")),
+            level: None,
         }
     }
 

@@ -26,6 +26,25 @@ pub fn buoyancy_factor(mud_density: f64, steel_density: f64) -> f64 {
     1.0 - mud_density / steel_density
 }
 
+/// Minimum yield strength of an API 5DP drill-pipe grade (E-75, X-95, G-105, S-135: the
+/// number is the strength in ksi), Pa.
+pub fn api_grade_yield_strength_pa(grade: &str) -> Option<f64> {
+    let ksi = match grade {
+        "E-75" | "E75" => 75.0,
+        "X-95" | "X95" => 95.0,
+        "G-105" | "G105" => 105.0,
+        "S-135" | "S135" => 135.0,
+        _ => return None,
+    };
+    Some(ksi * 1000.0 * crate::units::PSI_PA)
+}
+
+/// Tensile capacity of a new pipe body at its minimum yield strength: Y times the body's
+/// steel area (API RP 7G).
+pub fn pipe_body_tensile_capacity_n(yield_strength_pa: f64, od: f64, id: f64) -> f64 {
+    yield_strength_pa * ring_area(od, id)
+}
+
 /// One annular section: a stretch of constant string OD in a stretch of constant hole or
 /// casing diameter.
 #[derive(Clone, Debug, PartialEq)]
@@ -148,6 +167,18 @@ mod tests {
         assert!((a - 3.541e-3).abs() < 0.001e-3, "{a}");
         let m = plain_mass_per_length(0.1143, 0.0925, 7850.0);
         assert!((m - 27.8).abs() < 0.05, "{m}");
+    }
+
+    #[test]
+    fn s135_pipe_body_capacity() {
+        // API RP 7G: 4 1/2 in 20.00 lb/ft S-135 new pipe body, 5.828 in2 x 135 ksi = 712 070 lbf.
+        let y = api_grade_yield_strength_pa("S-135").unwrap();
+        let area_in2 = std::f64::consts::PI / 4.0 * (4.5f64.powi(2) - 3.640f64.powi(2));
+        assert!((area_in2 - 5.828).abs() < 1e-3, "{area_in2}");
+        let cap = pipe_body_tensile_capacity_n(y, 4.5 * 0.0254, 3.640 * 0.0254);
+        let lbf = cap / crate::units::POUND_FORCE_N;
+        assert!((lbf - 712_070.0).abs() < 300.0, "{lbf}");
+        assert_eq!(api_grade_yield_strength_pa("Q-125"), None);
     }
 
     #[test]

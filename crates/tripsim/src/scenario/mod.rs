@@ -129,6 +129,8 @@ pub struct DrillString {
     pub pipe_mass_per_length_kg_m: f64,
     /// The string's lower end: closed (float valve) or open.
     pub end: PipeEnd,
+    /// Minimum yield strength of the drill pipe, if a grade or strength is given.
+    pub yield_strength_pa: Option<f64>,
     /// BHA sections from the top of the BHA down to the bit.
     pub bha: Vec<BhaSection>,
 }

@@ -128,6 +128,11 @@ pub struct RawString {
     pub tool_joint_factor: Option<f64>,
     /// "closed" (default: float valve) or "open".
     pub end: Option<String>,
+    /// API 5DP grade of the drill pipe ("E-75", "X-95", "G-105", "S-135"); excludes
+    /// `yield_strength`.
+    pub grade: Option<String>,
+    /// Minimum yield strength of the drill pipe; excludes `grade`.
+    pub yield_strength: Option<Quantity>,
     #[serde(default)]
     pub bha: Vec<RawBhaSection>,
 }

@@ -353,6 +353,26 @@ pub(super) fn validate(raw: &RawScenario) -> Result<Scenario, ScenarioError> {
                 ))
             }
         },
+        yield_strength_pa: match (&s.grade, &s.yield_strength) {
+            (Some(_), Some(_)) => {
+                return Err(ScenarioError::new(
+                    "string.yield_strength",
+                    "give either string.grade or string.yield_strength, not both",
+                ))
+            }
+            (Some(g), None) => Some(crate::geometry::api_grade_yield_strength_pa(g).ok_or_else(|| {
+                ScenarioError::new(
+                    "string.grade",
+                    format!("unknown API 5DP grade \"{g}\"; expected E-75, X-95, G-105 or S-135 (or give string.yield_strength)"),
+                )
+            })?),
+            (None, Some(q)) => Some(positive(
+                "string.yield_strength",
+                si("string.yield_strength", q, Dimension::Pressure)?,
+                "yield strength",
+            )?),
+            (None, None) => None,
+        },
         bha,
     };
 
