@@ -171,13 +171,14 @@ mod tests {
 
     #[test]
     fn s135_pipe_body_capacity() {
-        // API RP 7G: 4 1/2 in 20.00 lb/ft S-135 new pipe body, 5.828 in2 x 135 ksi = 712 070 lbf.
+        // 4 1/2 in x 3.640 in (20.00 lb/ft) S-135 pipe body, by hand in field units:
+        // pi/4 (4.5^2 - 3.64^2) = 5.4981 in2, times 135 000 psi = 742 240 lbf.
         let y = api_grade_yield_strength_pa("S-135").unwrap();
-        let area_in2 = std::f64::consts::PI / 4.0 * (4.5f64.powi(2) - 3.640f64.powi(2));
-        assert!((area_in2 - 5.828).abs() < 1e-3, "{area_in2}");
         let cap = pipe_body_tensile_capacity_n(y, 4.5 * 0.0254, 3.640 * 0.0254);
         let lbf = cap / crate::units::POUND_FORCE_N;
-        assert!((lbf - 712_070.0).abs() < 300.0, "{lbf}");
+        assert!((lbf - 742_240.0).abs() < 10.0, "{lbf}");
+        let e75 = api_grade_yield_strength_pa("E-75").unwrap();
+        assert!((e75 / 6.894757e6 - 75.0).abs() < 1e-5);
         assert_eq!(api_grade_yield_strength_pa("Q-125"), None);
     }
 
