@@ -1,5 +1,6 @@
 //! Speed of the distributed (finite-element) string in the time domain: the paper's 4500 m
-//! pull, 60 s simulated, with 10 m and 1 m elements at the default (Courant) time step.
+//! pull at the default (Courant) time step: 60 s simulated with 10 m elements, and the first
+//! 6 s with 1 m elements (the cost is linear in the simulated time: times 10 for 60 s).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use tripsim::distributed::{MassModel, Mesh};
@@ -13,7 +14,9 @@ fn distributed(c: &mut Criterion) {
     assert_eq!(scenario.solver.duration_s, 60.0);
     let mut group = c.benchmark_group("distributed");
     group.sample_size(10);
-    for h in [10.0, 1.0] {
+    for (h, seconds) in [(10.0, 60.0), (1.0, 6.0)] {
+        let mut scenario = scenario.clone();
+        scenario.solver.duration_s = seconds;
         let settings = DistributedSettings {
             mesh: Mesh::ElementLength(h),
             mass_model: MassModel::Consistent,
@@ -24,7 +27,7 @@ fn distributed(c: &mut Criterion) {
             "{h} m elements: {} nodes, dt = {:.4e} s, {} steps",
             r.summary.nodes, r.summary.time_step_s, r.summary.run.steps_accepted
         );
-        group.bench_function(format!("paper_4500m_60s_{h}m_elements"), |b| {
+        group.bench_function(format!("paper_4500m_{seconds}s_{h}m_elements"), |b| {
             b.iter(|| {
                 simulate_distributed(std::hint::black_box(&scenario), &settings, &mut |_| {})
                     .expect("run")

@@ -28,13 +28,33 @@
 //!   normal force;
 //! - the mud at the last node, exactly as [`TwoMass::bha_contact`] but without the wall
 //!   share: the gel (or the yield force if larger) until the bit first slides, then the
-//!   yield force; kinetic: the yield force.
+//!   yield force; kinetic: the yield force. This part stays lumped at the bit: it is
+//!   set-valued (any force up to the limit at rest), and spreading it would make every
+//!   node of the string a mud contact.
 //!
-//! The speed-dependent swab/surge force keeps the two-mass lumping: the whole
-//! [`SwabModel::viscous_force_n`] acts on the last node, driven by its velocity, and is
-//! linearised about the velocity at the start of each step (its slope, by a forward
-//! difference, joins the last node's diagonal), which keeps the scheme second order. A
-//! per-annular-section swab force driven by the local pipe velocity is not modelled.
+//! The speed-dependent swab/surge force acts where it arises (closed end, or any string
+//! whose bore is not open: [`SwabModel::bore_is_open`] false). Each annular section i of
+//! the [`SwabModel`] (depths `top_m` to `top_m + length_m`,
+//! [`SwabModel::section_span`]) gives the force [`SwabModel::section_viscous_force_n`]
+//! F_i(s), driven by the local pipe velocity s. An element overlapping the section by
+//! l_ei carries the share (l_ei / L_i) F_i(s_e) at its mean velocity
+//! s_e = (v_a + v_b)/2, half on each of its nodes a and b: a node's force is its
+//! tributary length's share of every section it lies in, and in a rigid motion the total
+//! is [`SwabModel::viscous_force_n`] (to round-off). The overlaps (section, fraction) are
+//! found once per run, in flat vectors; a step allocates nothing. Each element force is
+//! linearised about the start of the step, F_e(s) = F_e0 + S_e (s - s_e0) with the slope
+//! S_e <= 0 by a forward difference, as the lumped version does: node a's mid-step force
+//! (F_e0 + S_e (s_mid - s_e0))/2, s_mid - s_e0 = (v1_a + v1_b - v_a - v_b)/4, puts
+//! -dt S_e/8 on both nodes' diagonals and on their sub-diagonal entry (the exact
+//! Jacobian, not lumped: the matrix stays symmetric tridiagonal, and positive definite as
+//! S_e <= 0), which keeps the scheme second order. The swab force's work in the energy
+//! balance is that of the same mid-step forces.
+//!
+//! With an open bore the annulus/bore split couples all the sections through the whole
+//! string's pressure drop, so the swab/surge force keeps the two-mass lumping: the whole
+//! [`SwabModel::viscous_force_n`] acts on the last node, driven by its velocity, linearised
+//! about the step's start (its slope joins the last node's diagonal).
+//! [`swab_node_forces_n`] gives the nodal forces at given velocities, either way.
 //!
 //! # Time stepping
 //!
@@ -49,8 +69,8 @@
 //! undamped system exactly; with the mid-step forces the discrete energy balance
 //! (kinetic + elastic + W u0 - hook work + dissipation) closes to round-off, friction and
 //! mud included. The effective matrix is symmetric positive-definite tridiagonal and is
-//! eliminated afresh at every step and contact iteration (the line stiffness, the swab slope
-//! and the stuck set change it): one O(n) pass, no allocation.
+//! eliminated afresh at every step and contact iteration (the line stiffness, the swab
+//! slopes and the stuck set change it): one O(n) pass, no allocation.
 //!
 //! Contacts are solved per step by an active-set iteration: each contact node starts stuck
 //! (v1 = 0) if it was at rest, else sliding in the direction it moved; a stuck node's row
@@ -77,6 +97,7 @@ use crate::geometry::StringMasses;
 use crate::hoisting::Hoist;
 use crate::scenario::Scenario;
 use crate::simulation::{SimulationError, Summary, Trace};
+use crate::swab::SwabModel;
 use crate::two_mass::TwoMass;
 use serde::Serialize;
 
@@ -168,7 +189,8 @@ pub struct DistributedRun {
     /// The two-mass trace columns: x = node 0 (platform), y = the last node (bit). Tensions
     /// at the top and bottom of the pipe are the static tension at the pipe's ends plus the
     /// dynamic force of its first and last element; `bha_friction_n` is the wall friction
-    /// summed over all nodes; `mud_force_n` the gel/yield and swab force on the last node.
+    /// summed over all nodes; `mud_force_n` the gel/yield force on the last node plus the
+    /// swab/surge force summed over the string (mid-step values).
     #[serde(skip)]
     pub trace: Trace,
     pub summary: DistributedSummary,
@@ -350,6 +372,176 @@ pub fn courant_time_step_s(mesh: &StringMesh) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Each annular section's speed-dependent swab force tabulated once per run on a uniform
+/// speed grid, with its derivative, and read back by cubic Hermite interpolation: force and
+/// slope in one lookup. Evaluating the API RP 13D friction factors (three powers per call)
+/// for every element at every step would cost most of a run; the interpolation error is
+/// below 1e-9 of the force (tested). Beyond the grid the force is evaluated directly. The
+/// force is odd in the velocity and tabulated for speeds >= 0.
+struct SwabTables {
+    step_m_s: f64,
+    points: usize,
+    /// `force[i * points + k]`: section i at speed k step.
+    force: Vec<f64>,
+    slope: Vec<f64>,
+}
+
+impl SwabTables {
+    /// Grid up to this speed, m/s (beyond any trip).
+    const TOP_SPEED_M_S: f64 = 10.0;
+    const POINTS: usize = 4001;
+
+    fn new(swab: &SwabModel) -> Self {
+        let points = Self::POINTS;
+        let step = Self::TOP_SPEED_M_S / (points - 1) as f64;
+        let n = swab.section_count();
+        let mut force = Vec::with_capacity(n * points);
+        let mut slope = Vec::with_capacity(n * points);
+        for i in 0..n {
+            for k in 0..points {
+                let v = k as f64 * step;
+                // Central difference of the exact force; the force is odd, so at v = 0 it
+                // is F(h)/h.
+                let h = 1e-6 * (1.0 + v);
+                force.push(swab.section_viscous_force_n(i, v));
+                slope.push(
+                    (swab.section_viscous_force_n(i, v + h)
+                        - swab.section_viscous_force_n(i, v - h))
+                        / (2.0 * h),
+                );
+            }
+        }
+        Self {
+            step_m_s: step,
+            points,
+            force,
+            slope,
+        }
+    }
+
+    /// Force and slope of section `i` at velocity `s`.
+    fn eval(&self, swab: &SwabModel, i: usize, s: f64) -> (f64, f64) {
+        let speed = s.abs();
+        let x = speed / self.step_m_s;
+        let k = x.floor() as usize;
+        if k + 1 >= self.points {
+            let h = 1e-6 * (1.0 + speed);
+            let f = swab.section_viscous_force_n(i, s);
+            let slope = (swab.section_viscous_force_n(i, s + h)
+                - swab.section_viscous_force_n(i, s - h))
+                / (2.0 * h);
+            return (f, slope);
+        }
+        let t = x - k as f64;
+        let base = i * self.points + k;
+        let (f0, f1) = (self.force[base], self.force[base + 1]);
+        let (d0, d1) = (
+            self.slope[base] * self.step_m_s,
+            self.slope[base + 1] * self.step_m_s,
+        );
+        let (t2, t3) = (t * t, t * t * t);
+        let f = (2.0 * t3 - 3.0 * t2 + 1.0) * f0
+            + (t3 - 2.0 * t2 + t) * d0
+            + (-2.0 * t3 + 3.0 * t2) * f1
+            + (t3 - t2) * d1;
+        let df = ((6.0 * t2 - 6.0 * t) * f0
+            + (3.0 * t2 - 4.0 * t + 1.0) * d0
+            + (-6.0 * t2 + 6.0 * t) * f1
+            + (3.0 * t2 - 2.0 * t) * d1)
+            / self.step_m_s;
+        // Odd in the velocity: F(-s) = -F(s), the slope is even.
+        let sign = if s < 0.0 { -1.0 } else { 1.0 };
+        (sign * f, df)
+    }
+}
+
+/// The speed-dependent swab/surge force of each annular section spread over the mesh:
+/// for each element the sections it overlaps and the fraction of each section's force it
+/// carries (overlap length / section length), in flat vectors (element e's entries are
+/// `start[e]..start[e + 1]`). Empty for an open bore (the force stays lumped).
+struct SectionSwab {
+    start: Vec<usize>,
+    section: Vec<usize>,
+    fraction: Vec<f64>,
+}
+
+impl SectionSwab {
+    fn new(mesh: &StringMesh, swab: &SwabModel) -> Self {
+        let ne = mesh.element_count();
+        let mut start = Vec::with_capacity(ne + 1);
+        let (mut section, mut fraction) = (Vec::new(), Vec::new());
+        start.push(0);
+        for e in 0..ne {
+            let (za, zb) = (mesh.node_depths_m[e], mesh.node_depths_m[e + 1]);
+            if !swab.bore_is_open() {
+                for i in 0..swab.section_count() {
+                    let (top, len) = swab.section_span(i);
+                    let overlap = zb.min(top + len) - za.max(top);
+                    if len > 0.0 && overlap > 0.0 {
+                        section.push(i);
+                        fraction.push(overlap / len);
+                    }
+                }
+            }
+            start.push(section.len());
+        }
+        Self {
+            start,
+            section,
+            fraction,
+        }
+    }
+
+    fn acts_on(&self, e: usize) -> bool {
+        self.start[e] < self.start[e + 1]
+    }
+
+    /// Force and slope on element `e` at mean velocity `s`, from the tables.
+    fn element_force_and_slope(
+        &self,
+        tables: &SwabTables,
+        swab: &SwabModel,
+        e: usize,
+        s: f64,
+    ) -> (f64, f64) {
+        (self.start[e]..self.start[e + 1]).fold((0.0, 0.0), |(f, d), k| {
+            let (fi, di) = tables.eval(swab, self.section[k], s);
+            (f + self.fraction[k] * fi, d + self.fraction[k] * di)
+        })
+    }
+
+    /// The swab force on element `e` (half on each of its nodes) when its mean velocity is
+    /// `s`, N; no allocation.
+    fn element_force_n(&self, swab: &SwabModel, e: usize, s: f64) -> f64 {
+        (self.start[e]..self.start[e + 1])
+            .map(|k| self.fraction[k] * swab.section_viscous_force_n(self.section[k], s))
+            .sum()
+    }
+}
+
+/// The speed-dependent swab/surge force on each node of `mesh` (up positive), N, when the
+/// nodes move at `v` (not linearised), as [`simulate_distributed`] applies it: closed end,
+/// each element carries its overlap's share of every annular section's force at the
+/// element's mean velocity, half on each node; open bore, the whole
+/// [`SwabModel::viscous_force_n`] of the last node's velocity on the last node.
+pub fn swab_node_forces_n(s: &Scenario, mesh: &StringMesh, v: &[f64]) -> Vec<f64> {
+    let swab = &TwoMass::new(s).swab;
+    let n = mesh.node_count();
+    assert_eq!(v.len(), n, "one velocity per node");
+    let mut f = vec![0.0; n];
+    if swab.bore_is_open() {
+        f[n - 1] = swab.viscous_force_n(v[n - 1]);
+        return f;
+    }
+    let section_swab = SectionSwab::new(mesh, swab);
+    for e in 0..mesh.element_count() {
+        let fe = section_swab.element_force_n(swab, e, 0.5 * (v[e] + v[e + 1]));
+        f[e] += 0.5 * fe;
+        f[e + 1] += 0.5 * fe;
+    }
+    f
+}
+
 /// Run a validated scenario on the finite-element string from rest. `progress` receives
 /// the simulated fraction (0..1).
 pub fn simulate_distributed(
@@ -455,6 +647,14 @@ pub fn simulate_distributed(
     let base_d: Vec<f64> = (0..n).map(|i| md[i] + beta * kd[i]).collect();
     let base_s: Vec<f64> = (0..n - 1).map(|i| ms[i] + beta * ks[i]).collect();
 
+    // Swab/surge per annular section (closed end), precomputed overlaps.
+    let distributed_swab = !model.swab.bore_is_open();
+    let section_swab = SectionSwab::new(&mesh, &model.swab);
+    let swab_tables = SwabTables::new(&model.swab);
+    // Per step: each element's swab force and its slope in the element's mean velocity.
+    let mut swab_f0 = vec![0.0; ne];
+    let mut swab_slope = vec![0.0; ne];
+
     // Buffers.
     let mut u = vec![0.0; n];
     let mut v = vec![0.0; n];
@@ -463,6 +663,7 @@ pub fn simulate_distributed(
     let mut b = vec![0.0; n];
     let mut rhs = vec![0.0; n];
     let mut ad = base_d.clone();
+    let mut asub = base_s.clone();
     let mut lbuf = vec![0.0; n.saturating_sub(1).max(1)];
     let mut dbuf = vec![0.0; n];
     let mut r = vec![0.0; n];
@@ -540,8 +741,12 @@ pub fn simulate_distributed(
             }
             b[i] = mv - dt * kw;
         }
-        ad[0] = base_d[0];
-        ad[last] = base_d[last];
+        if distributed_swab {
+            ad.copy_from_slice(&base_d);
+        } else {
+            ad[0] = base_d[0];
+            ad[last] = base_d[last];
+        }
         // Hoist at node 0.
         let (xd, vd) = match &model.hoist {
             Hoist::Line { drive, profile } => {
@@ -558,14 +763,49 @@ pub fn simulate_distributed(
                 (0.0, 0.0)
             }
         };
-        // Swab force at the last node, linearised about its velocity at the step start.
-        let vb = v[last];
-        let f0 = model.swab.viscous_force_n(vb);
-        let dir = if vb < 0.0 { -1.0 } else { 1.0 };
-        let dv = dir * (1e-4 + 1e-3 * vb.abs());
-        let slope = ((model.swab.viscous_force_n(vb + dv) - f0) / dv).min(0.0);
-        ad[last] += -0.5 * dt * slope;
-        b[last] += dt * (f0 - 0.5 * slope * vb);
+        // Swab force, linearised about the velocities at the step start: the slope of a
+        // force F(s) in a velocity s by a forward difference (never positive).
+        let linearise = |s: f64, force: &dyn Fn(f64) -> f64| {
+            let f0 = force(s);
+            let dir = if s < 0.0 { -1.0 } else { 1.0 };
+            let dv = dir * (1e-4 + 1e-3 * s.abs());
+            (f0, ((force(s + dv) - f0) / dv).min(0.0))
+        };
+        let (vb, f0, slope) = if distributed_swab {
+            // Per element, driven by its mean velocity s = (v_a + v_b)/2, half to each
+            // node: node a's mid-step force is (F0 + S (s_mid - s0))/2 with s_mid - s0 =
+            // (v1_a + v1_b - v_a - v_b)/4, so S/8 dt joins both diagonals and the
+            // sub-diagonal (the exact, symmetric Jacobian).
+            asub.copy_from_slice(&base_s);
+            for e in 0..ne {
+                if !section_swab.acts_on(e) {
+                    swab_f0[e] = 0.0;
+                    swab_slope[e] = 0.0;
+                    continue;
+                }
+                let sm = 0.5 * (v[e] + v[e + 1]);
+                let (fe0, se) =
+                    section_swab.element_force_and_slope(&swab_tables, &model.swab, e, sm);
+                let se = se.min(0.0);
+                swab_f0[e] = fe0;
+                swab_slope[e] = se;
+                let c = -0.125 * dt * se;
+                ad[e] += c;
+                ad[e + 1] += c;
+                asub[e] += c;
+                let rhs_e = 0.5 * dt * (fe0 - 0.5 * se * sm);
+                b[e] += rhs_e;
+                b[e + 1] += rhs_e;
+            }
+            (0.0, 0.0, 0.0)
+        } else {
+            // Open bore: lumped at the last node, driven by its velocity.
+            let vb = v[last];
+            let (f0, slope) = linearise(vb, &|x| model.swab.viscous_force_n(x));
+            ad[last] += -0.5 * dt * slope;
+            b[last] += dt * (f0 - 0.5 * slope * vb);
+            (vb, f0, slope)
+        };
 
         // Active-set iteration.
         for i in 0..n {
@@ -591,7 +831,7 @@ pub fn simulate_distributed(
                     rhs[i] -= dt * lim_k[i] * f64::from(mode[i]);
                 }
             }
-            if !solve_masked(&ad, &base_s, &mode, &rhs, &mut v1, &mut lbuf, &mut dbuf) {
+            if !solve_masked(&ad, &asub, &mode, &rhs, &mut v1, &mut lbuf, &mut dbuf) {
                 return Err(SimulationError::StepFailed {
                     t_s: t0,
                     reason: "the effective matrix is not positive definite".into(),
@@ -605,10 +845,10 @@ pub fn simulate_distributed(
                     STUCK => {
                         let mut av = 0.0;
                         if i > 0 {
-                            av += base_s[i - 1] * v1[i - 1];
+                            av += asub[i - 1] * v1[i - 1];
                         }
                         if i + 1 < n {
-                            av += base_s[i] * v1[i + 1];
+                            av += asub[i] * v1[i + 1];
                         }
                         let hold = (av - b[i]) / dt;
                         r[i] = hold;
@@ -652,10 +892,25 @@ pub fn simulate_distributed(
             Hoist::Line { drive, .. } => drive.force(x_mid, w[0], xd, vd),
             Hoist::Force(table) => table.force(tm),
         };
-        let mud_mid = f0 + slope * (w[last] - vb);
+        // Mid-step swab force (the one the step used) and its work.
+        let (mud_mid, mud_work) = if distributed_swab {
+            let (mut total, mut work) = (0.0, 0.0);
+            for e in 0..ne {
+                if swab_slope[e] == 0.0 && swab_f0[e] == 0.0 {
+                    continue;
+                }
+                let s0 = 0.5 * (v[e] + v[e + 1]);
+                let f_mid = swab_f0[e] + swab_slope[e] * (0.5 * (w[e] + w[e + 1]) - s0);
+                total += f_mid;
+                work += 0.5 * f_mid * dt * (w[e] + w[e + 1]);
+            }
+            (total, work)
+        } else {
+            let f = f0 + slope * (w[last] - vb);
+            (f, f * du_last)
+        };
         e_input += hook_mid * du0;
-        e_diss +=
-            dt * alpha * mesh.stiffness.quadratic_form(&w) - work_contacts - mud_mid * du_last;
+        e_diss += dt * alpha * mesh.stiffness.quadratic_form(&w) - work_contacts - mud_work;
         let ax = (v1[0] - v[0]) / dt;
         let ay = (v1[last] - v[last]) / dt;
         std::mem::swap(&mut v, &mut v1);
@@ -800,4 +1055,44 @@ pub fn simulate_distributed(
         force_min_n,
         force_max_n,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tabulated section forces and slopes match the direct evaluation.
+    #[test]
+    fn swab_tables_match_the_direct_forces() {
+        let text = include_str!("../../../examples/paper-4500m.toml");
+        for flow in ["laminar", "api-rp-13d"] {
+            let sets = vec![
+                format!("mud.flow_model={flow}"),
+                "mud.clinging_constant=computed".to_string(),
+            ];
+            let s = Scenario::from_toml_str_with_overrides(text, &sets).unwrap();
+            let model = TwoMass::new(&s);
+            let tables = SwabTables::new(&model.swab);
+            for i in 0..model.swab.section_count() {
+                for v in [
+                    1e-4, 0.0137, 0.4, 0.7311, 1.9, 2.95, 6.02, -0.33, -2.2, 12.0,
+                ] {
+                    let exact = model.swab.section_viscous_force_n(i, v);
+                    let (f, d) = tables.eval(&model.swab, i, v);
+                    assert!(
+                        (f - exact).abs() <= 1e-9 * exact.abs().max(1.0),
+                        "{flow} {i} {v}: {f} vs {exact}"
+                    );
+                    let h = 1e-6;
+                    let fd = (model.swab.section_viscous_force_n(i, v + h)
+                        - model.swab.section_viscous_force_n(i, v - h))
+                        / (2.0 * h);
+                    assert!(
+                        (d - fd).abs() <= 1e-5 * fd.abs().max(1.0),
+                        "{flow} {i} {v}: slope {d} vs {fd}"
+                    );
+                }
+            }
+        }
+    }
 }

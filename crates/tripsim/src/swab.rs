@@ -365,6 +365,8 @@ pub struct SwabModel {
     sigma_upper_m2: f64,
     gel_force_n: f64,
     yield_force_n: f64,
+    /// Closed-end force magnitude of each section as the speed goes to zero, N.
+    section_yield_force_n: Vec<f64>,
 }
 
 impl SwabModel {
@@ -436,10 +438,52 @@ impl SwabModel {
             sigma_upper_m2,
             gel_force_n: 0.0,
             yield_force_n: 0.0,
+            section_yield_force_n: Vec::new(),
         };
         model.gel_force_n = model.gel_force_for(settings.gel_strength_pa);
         model.yield_force_n = model.totals(0.0).1;
+        model.section_yield_force_n = model
+            .sections
+            .iter()
+            .map(|s| model.closed_section_force(s, 0.0))
+            .collect();
         model
+    }
+
+    /// Number of annular sections (surface to bit).
+    pub fn section_count(&self) -> usize {
+        self.sections.len()
+    }
+
+    /// Depth of the top and length of annular section `i`, m.
+    pub fn section_span(&self, i: usize) -> (f64, f64) {
+        let g = &self.sections[i].geometry;
+        (g.top_m, g.length_m)
+    }
+
+    /// The speed-dependent part of annular section `i`'s resistance, as a signed force on
+    /// the pipe in that section (up positive) when the pipe there moves at `v`:
+    /// -(F_i(|v|) - F_i(0+)) sgn v, F_i = dP_i pi D_p D_h / 4 with the section's own
+    /// closed-end drop. Smooth through v = 0; no allocation.
+    ///
+    /// Closed end only: the sections are then independent, and at a uniform velocity the
+    /// sum over the sections is [`Self::viscous_force_n`]. With an open bore
+    /// ([`Self::bore_is_open`]) the annulus/bore split couples all the sections through
+    /// the whole string's drop, and this closed-end share does not apply (use the lumped
+    /// [`Self::viscous_force_n`]).
+    pub fn section_viscous_force_n(&self, i: usize, v: f64) -> f64 {
+        if v == 0.0 {
+            return 0.0;
+        }
+        let s = &self.sections[i];
+        -(self.closed_section_force(s, v.abs()) - self.section_yield_force_n[i]) * v.signum()
+    }
+
+    /// Closed-end force magnitude of section `s` at speed >= 0, N (the term of
+    /// [`Self::totals`]' closed sum).
+    #[inline]
+    fn closed_section_force(&self, s: &Section, speed: f64) -> f64 {
+        self.annulus_state(s, s.closed_ratio, speed).drop_pa * s.force_area_m2
     }
 
     /// [`Self::new`] after checking the settings and the sections (positive lengths-or-zero,
@@ -1080,6 +1124,65 @@ mod tests {
         }
         assert_eq!(newtonian_clinging_constant(1.0), 0.5);
         assert_eq!(newtonian_clinging_constant(0.0), 0.0);
+    }
+
+    /// At a uniform velocity the sections' speed-dependent forces add up to the lumped
+    /// [`SwabModel::viscous_force_n`] (closed end), for a fixed and a regime-dependent
+    /// clinging constant.
+    #[test]
+    fn section_viscous_forces_sum_to_the_lumped_force() {
+        let mud = Rheology::Bingham {
+            plastic_viscosity_pa_s: 16.0 * CENTIPOISE_PA_S,
+            yield_point_pa: 10.0 * LBF_PER_100FT2_PA,
+        };
+        let sections = [
+            AnnularSection {
+                top_m: 0.0,
+                length_m: 3000.0,
+                pipe_od_m: 0.1143,
+                hole_diameter_m: 0.2244,
+                pipe_id_m: 0.0925,
+            },
+            AnnularSection {
+                top_m: 3000.0,
+                ..section(1350.0)
+            },
+            AnnularSection {
+                top_m: 4350.0,
+                length_m: 150.0,
+                pipe_od_m: 0.1651,
+                hole_diameter_m: 0.2159,
+                pipe_id_m: 0.0714,
+            },
+        ];
+        for (clinging, flow_model) in [
+            (Clinging::Given(0.45), FlowModel::LaminarOnly),
+            (Clinging::Given(0.45), FlowModel::ApiRp13d),
+            (Clinging::Computed, FlowModel::ApiRp13d),
+        ] {
+            let m = SwabModel::new(
+                &sections,
+                &SwabSettings {
+                    clinging,
+                    flow_model,
+                    ..settings(mud, PipeEnd::Closed)
+                },
+            );
+            assert_eq!(m.section_count(), 3);
+            assert_eq!(m.section_span(2), (4350.0, 150.0));
+            for v in [1e-3, 0.05, 0.5, 2.0, -0.3, -1.5] {
+                let lumped = m.viscous_force_n(v);
+                let sum: f64 = (0..m.section_count())
+                    .map(|i| m.section_viscous_force_n(i, v))
+                    .sum();
+                assert!(
+                    (sum - lumped).abs() <= 1e-12 * lumped.abs(),
+                    "{clinging:?} {flow_model:?} v = {v}: {sum} vs {lumped}"
+                );
+                assert!(lumped * v < 0.0);
+            }
+            assert_eq!(m.section_viscous_force_n(1, 0.0), 0.0);
+        }
     }
 
     #[test]

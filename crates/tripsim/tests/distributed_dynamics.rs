@@ -6,7 +6,8 @@
 
 use tripsim::distributed::{MassModel, Mesh, StringMesh};
 use tripsim::distributed_dynamics::{
-    courant_time_step_s, simulate_distributed, DistributedRun, DistributedSettings,
+    courant_time_step_s, simulate_distributed, swab_node_forces_n, DistributedRun,
+    DistributedSettings,
 };
 use tripsim::geometry::ring_area;
 use tripsim::rheology::{FlowModel, Rheology};
@@ -27,6 +28,23 @@ fn run(s: &Scenario, mesh: Mesh, dt: Option<f64>) -> DistributedRun {
         time_step_s: dt,
     };
     simulate_distributed(s, &settings, &mut |_| {}).expect("distributed run")
+}
+
+/// The distributed model spreads the speed-dependent swab force over the annular sections
+/// while the two-mass model lumps it at the BHA, so one element is the two-mass model only
+/// without it: a laminar mud of negligible plastic viscosity (the yield stress and gel,
+/// lumped at the bit in both, stay).
+fn without_viscous_swab(mut s: Scenario) -> Scenario {
+    let yield_point_pa = match s.mud.rheology {
+        Rheology::Bingham { yield_point_pa, .. } => yield_point_pa,
+        _ => 0.0,
+    };
+    s.mud.rheology = Rheology::Bingham {
+        plastic_viscosity_pa_s: 1e-9,
+        yield_point_pa,
+    };
+    s.mud.flow_model = FlowModel::LaminarOnly;
+    s
 }
 
 /// No wall friction (vertical hole), no guide friction, no gel or yield stress, no damping.
@@ -220,7 +238,7 @@ fn trace_difference(r: &DistributedRun, s: &Scenario) -> (f64, f64, f64) {
 /// solution is smooth between the command's corners (which fall on step boundaries).
 #[test]
 fn one_element_converges_to_the_two_mass_model_as_dt_squared() {
-    let mut s = with_tip(quiet(paper()), 20_000.0);
+    let mut s = without_viscous_swab(with_tip(quiet(paper()), 20_000.0));
     s.damping.viscous_coefficient_n_s_m = 2000.0;
     s.damping.loss_factor = 0.0075;
     s.solver.duration_s = 12.0;
@@ -257,7 +275,7 @@ fn one_element_converges_to_the_two_mass_model_as_dt_squared() {
 /// one-element run follows the two-mass model through the breakaways.
 #[test]
 fn one_element_with_contacts_follows_the_two_mass_model() {
-    let mut s = with_tip(paper(), 20_000.0);
+    let mut s = without_viscous_swab(with_tip(paper(), 20_000.0));
     s.well.inclination_rad = 0.0;
     s.solver.duration_s = 12.0;
     s.solver.output_interval_s = 0.01;
@@ -336,4 +354,69 @@ fn default_case_with_10_m_elements() {
     assert!(sm.force.dynamic_to_static_ratio > 1.0);
     assert!(r.element_force_n.len() * sm.elements <= 2_000_000 + sm.elements);
     assert!(sm.run.energy_balance_error_j.abs() < 1e-8 * sm.run.energy_input_j);
+}
+
+/// A uniform string moving up rigidly at v0 (closed end): the per-section swab forces add
+/// up to the two-mass model's lumped force, and each node carries its tributary length's
+/// share of every section it lies in. Meshes with the casing shoe on a node (10 m
+/// elements) and inside an element (7 elements).
+#[test]
+fn rigid_motion_spreads_the_lumped_swab_force_by_tributary_length() {
+    let s = with_tip(paper(), 20_000.0);
+    let swab = TwoMass::new(&s).swab;
+    assert!(!swab.bore_is_open());
+    assert_eq!(swab.section_count(), 2); // casing and open hole around the drill pipe
+    for mesh in [Mesh::ElementLength(10.0), Mesh::Elements(7)] {
+        let mesh = StringMesh::new(&s, mesh, MassModel::Consistent).unwrap();
+        let n = mesh.node_count();
+        let z = &mesh.node_depths_m;
+        for v0 in [0.5, -0.8] {
+            let f = swab_node_forces_n(&s, &mesh, &vec![v0; n]);
+            let total: f64 = f.iter().sum();
+            let lumped = swab.viscous_force_n(v0);
+            eprintln!(
+                "rigid motion at {v0} m/s, {} elements: total swab {total:.3} N, lumped \
+                 {lumped:.3} N, top node {:.4} N, bit node {:.4} N",
+                n - 1,
+                f[0],
+                f[n - 1]
+            );
+            assert!(lumped * v0 < 0.0);
+            assert!(
+                (total - lumped).abs() <= 1e-12 * lumped.abs(),
+                "{total} vs {lumped}"
+            );
+            for (j, &fj) in f.iter().enumerate() {
+                // Tributary length of node j in each section: half of each adjacent
+                // element's overlap with it.
+                let mut expect = 0.0;
+                for e in [j.wrapping_sub(1), j] {
+                    if e >= n - 1 {
+                        continue;
+                    }
+                    for i in 0..swab.section_count() {
+                        let (top, len) = swab.section_span(i);
+                        let overlap = (z[e + 1].min(top + len) - z[e].max(top)).max(0.0);
+                        expect += 0.5 * overlap / len * swab.section_viscous_force_n(i, v0);
+                    }
+                }
+                assert!(
+                    (fj - expect).abs() <= 1e-12 * lumped.abs(),
+                    "node {j}: {fj} vs {expect}"
+                );
+            }
+            // Interior nodes of one section: force per tributary length is the section's
+            // force per length.
+            for i in 0..swab.section_count() {
+                let (top, len) = swab.section_span(i);
+                let per_length = swab.section_viscous_force_n(i, v0) / len;
+                for j in 1..n - 1 {
+                    if z[j - 1] >= top && z[j + 1] <= top + len {
+                        let trib = 0.5 * (z[j + 1] - z[j - 1]);
+                        assert!((f[j] / trib / per_length - 1.0).abs() < 1e-12, "node {j}");
+                    }
+                }
+            }
+        }
+    }
 }
