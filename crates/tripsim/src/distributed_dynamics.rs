@@ -328,40 +328,6 @@ fn record(model: &TwoMass, ps: &mut Summary, tr: &mut Trace, r: &Row) {
     tr.gel_broken.push(r.gel_broken);
 }
 
-fn empty_summary(model: &TwoMass) -> Summary {
-    Summary {
-        static_stretch_m: model.static_stretch_m(),
-        static_hook_load_n: model.static_hook_load_n(),
-        peak_hook_load_n: f64::NEG_INFINITY,
-        peak_hook_load_time_s: 0.0,
-        min_hook_load_n: f64::INFINITY,
-        bha_breakaway_time_s: None,
-        top_breakaway_time_s: None,
-        max_swab_pressure_pa: 0.0,
-        max_surge_pressure_pa: 0.0,
-        min_bottom_hole_pressure_pa: f64::INFINITY,
-        max_bottom_hole_pressure_pa: f64::NEG_INFINITY,
-        min_equivalent_mud_weight_kg_m3: f64::INFINITY,
-        max_equivalent_mud_weight_kg_m3: f64::NEG_INFINITY,
-        peak_top_acceleration_m_s2: 0.0,
-        peak_bha_acceleration_m_s2: 0.0,
-        peak_top_speed_m_s: 0.0,
-        peak_bha_speed_m_s: 0.0,
-        peak_tension_top_n: f64::NEG_INFINITY,
-        peak_tension_bottom_n: f64::NEG_INFINITY,
-        min_tension_bottom_n: f64::INFINITY,
-        final_x_m: 0.0,
-        final_y_m: 0.0,
-        energy_input_j: 0.0,
-        energy_dissipated_j: 0.0,
-        energy_balance_error_j: 0.0,
-        bha_stick_slip_transitions: 0,
-        switching_events: 0,
-        steps_accepted: 0,
-        steps_rejected: 0,
-    }
-}
-
 /// The default step: min over elements of h / c, c = sqrt(EA / m).
 pub fn courant_time_step_s(mesh: &StringMesh) -> f64 {
     (0..mesh.element_count())
@@ -681,7 +647,7 @@ pub fn simulate_distributed(
     let mut max_time = vec![0.0; ne];
     let mut min_time = vec![0.0; ne];
 
-    let mut summary = empty_summary(&model);
+    let mut summary = Summary::before_run(&model);
     let mut trace = Trace::default();
     let mut force_times_s = Vec::with_capacity(n_out / rows_per_force + 1);
     let mut element_force_n: Vec<Vec<f64>> = Vec::with_capacity(n_out / rows_per_force + 1);

@@ -126,6 +126,44 @@ pub struct Summary {
     pub steps_rejected: usize,
 }
 
+impl Summary {
+    /// The summary before a run of `model`: static values set, extremes empty, counters
+    /// zero.
+    pub fn before_run(model: &TwoMass) -> Self {
+        Summary {
+            static_stretch_m: model.static_stretch_m(),
+            static_hook_load_n: model.static_hook_load_n(),
+            peak_hook_load_n: f64::NEG_INFINITY,
+            peak_hook_load_time_s: 0.0,
+            min_hook_load_n: f64::INFINITY,
+            bha_breakaway_time_s: None,
+            top_breakaway_time_s: None,
+            max_swab_pressure_pa: 0.0,
+            max_surge_pressure_pa: 0.0,
+            min_bottom_hole_pressure_pa: f64::INFINITY,
+            max_bottom_hole_pressure_pa: f64::NEG_INFINITY,
+            min_equivalent_mud_weight_kg_m3: f64::INFINITY,
+            max_equivalent_mud_weight_kg_m3: f64::NEG_INFINITY,
+            peak_top_acceleration_m_s2: 0.0,
+            peak_bha_acceleration_m_s2: 0.0,
+            peak_top_speed_m_s: 0.0,
+            peak_bha_speed_m_s: 0.0,
+            peak_tension_top_n: f64::NEG_INFINITY,
+            peak_tension_bottom_n: f64::NEG_INFINITY,
+            min_tension_bottom_n: f64::INFINITY,
+            final_x_m: 0.0,
+            final_y_m: 0.0,
+            energy_input_j: 0.0,
+            energy_dissipated_j: 0.0,
+            energy_balance_error_j: 0.0,
+            bha_stick_slip_transitions: 0,
+            switching_events: 0,
+            steps_accepted: 0,
+            steps_rejected: 0,
+        }
+    }
+}
+
 /// A run's result.
 #[derive(Clone, Debug)]
 pub struct Simulation {
@@ -262,38 +300,7 @@ pub fn simulate_model(
     ] {
         v.reserve(reserve);
     }
-    let static_hook = model.static_hook_load_n();
-    let mut summary = Summary {
-        static_stretch_m: model.static_stretch_m(),
-        static_hook_load_n: static_hook,
-        peak_hook_load_n: f64::NEG_INFINITY,
-        peak_hook_load_time_s: 0.0,
-        min_hook_load_n: f64::INFINITY,
-        bha_breakaway_time_s: None,
-        top_breakaway_time_s: None,
-        max_swab_pressure_pa: 0.0,
-        max_surge_pressure_pa: 0.0,
-        min_bottom_hole_pressure_pa: f64::INFINITY,
-        max_bottom_hole_pressure_pa: f64::NEG_INFINITY,
-        min_equivalent_mud_weight_kg_m3: f64::INFINITY,
-        max_equivalent_mud_weight_kg_m3: f64::NEG_INFINITY,
-        peak_top_acceleration_m_s2: 0.0,
-        peak_bha_acceleration_m_s2: 0.0,
-        peak_top_speed_m_s: 0.0,
-        peak_bha_speed_m_s: 0.0,
-        peak_tension_top_n: f64::NEG_INFINITY,
-        peak_tension_bottom_n: f64::NEG_INFINITY,
-        min_tension_bottom_n: f64::INFINITY,
-        final_x_m: 0.0,
-        final_y_m: 0.0,
-        energy_input_j: 0.0,
-        energy_dissipated_j: 0.0,
-        energy_balance_error_j: 0.0,
-        bha_stick_slip_transitions: 0,
-        switching_events: 0,
-        steps_accepted: 0,
-        steps_rejected: 0,
-    };
+    let mut summary = Summary::before_run(model);
 
     let mut t = 0.0;
     let mut y: [f64; N] = [s0.x, s0.y, s0.vx, s0.vy, 0.0, 0.0];
