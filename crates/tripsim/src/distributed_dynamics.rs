@@ -96,7 +96,7 @@ use crate::friction::wellbore_normal_force;
 use crate::geometry::StringMasses;
 use crate::hoisting::Hoist;
 use crate::scenario::Scenario;
-use crate::simulation::{SimulationError, Summary, Trace};
+use crate::simulation::{record_row, Row, SimulationError, Summary, Trace};
 use crate::swab::SwabModel;
 use crate::two_mass::TwoMass;
 use serde::Serialize;
@@ -261,71 +261,6 @@ fn solve_masked(
         }
     }
     true
-}
-
-/// Values of one output row.
-struct Row {
-    t: f64,
-    x: f64,
-    y: f64,
-    vx: f64,
-    vy: f64,
-    ax: f64,
-    ay: f64,
-    hook: f64,
-    tension_top: f64,
-    tension_bottom: f64,
-    guide: f64,
-    wall: f64,
-    mud: f64,
-    command: f64,
-    top_stuck: bool,
-    bha_stuck: bool,
-    gel_broken: bool,
-}
-
-fn record(model: &TwoMass, ps: &mut Summary, tr: &mut Trace, r: &Row) {
-    let (p, p_inertia, bhp) = model.bottom_hole_pressure_pa(r.y, r.vy, r.ay, r.bha_stuck);
-    let emw = model.equivalent_mud_weight(bhp, r.y);
-    if r.hook > ps.peak_hook_load_n {
-        ps.peak_hook_load_n = r.hook;
-        ps.peak_hook_load_time_s = r.t;
-    }
-    ps.min_hook_load_n = ps.min_hook_load_n.min(r.hook);
-    ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-(p + p_inertia));
-    ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p + p_inertia);
-    ps.min_bottom_hole_pressure_pa = ps.min_bottom_hole_pressure_pa.min(bhp);
-    ps.max_bottom_hole_pressure_pa = ps.max_bottom_hole_pressure_pa.max(bhp);
-    ps.min_equivalent_mud_weight_kg_m3 = ps.min_equivalent_mud_weight_kg_m3.min(emw);
-    ps.max_equivalent_mud_weight_kg_m3 = ps.max_equivalent_mud_weight_kg_m3.max(emw);
-    ps.peak_top_acceleration_m_s2 = ps.peak_top_acceleration_m_s2.max(r.ax.abs());
-    ps.peak_bha_acceleration_m_s2 = ps.peak_bha_acceleration_m_s2.max(r.ay.abs());
-    ps.peak_top_speed_m_s = ps.peak_top_speed_m_s.max(r.vx.abs());
-    ps.peak_bha_speed_m_s = ps.peak_bha_speed_m_s.max(r.vy.abs());
-    ps.peak_tension_top_n = ps.peak_tension_top_n.max(r.tension_top);
-    ps.peak_tension_bottom_n = ps.peak_tension_bottom_n.max(r.tension_bottom);
-    ps.min_tension_bottom_n = ps.min_tension_bottom_n.min(r.tension_bottom);
-    tr.t_s.push(r.t);
-    tr.x_m.push(r.x);
-    tr.y_m.push(r.y);
-    tr.vx_m_s.push(r.vx);
-    tr.vy_m_s.push(r.vy);
-    tr.ax_m_s2.push(r.ax);
-    tr.ay_m_s2.push(r.ay);
-    tr.hook_load_n.push(r.hook);
-    tr.tension_top_n.push(r.tension_top);
-    tr.tension_bottom_n.push(r.tension_bottom);
-    tr.guide_friction_n.push(r.guide);
-    tr.bha_friction_n.push(r.wall);
-    tr.mud_force_n.push(r.mud);
-    tr.swab_pressure_pa.push(p);
-    tr.inertial_pressure_pa.push(p_inertia);
-    tr.bottom_hole_pressure_pa.push(bhp);
-    tr.equivalent_mud_weight_kg_m3.push(emw);
-    tr.block_command_m.push(r.command);
-    tr.top_stuck.push(r.top_stuck);
-    tr.bha_stuck.push(r.bha_stuck);
-    tr.gel_broken.push(r.gel_broken);
 }
 
 /// The default step: min over elements of h / c, c = sqrt(EA / m).
@@ -654,10 +589,10 @@ pub fn simulate_distributed(
     let hook_at = |t: f64, x: f64, vx: f64| model.hoist.force(t, x, vx);
 
     // Initial row.
-    record(
+    record_row(
         &model,
         &mut summary,
-        &mut trace,
+        Some(&mut trace),
         &Row {
             t: 0.0,
             x: 0.0,
@@ -934,10 +869,10 @@ pub fn simulate_distributed(
             let top_dyn = -ks[0] * ((u[0] - u[1]) + alpha * (v[0] - v[1]));
             let pe = pipe_elements - 1;
             let bottom_dyn = -ks[pe] * ((u[pe] - u[pe + 1]) + alpha * (v[pe] - v[pe + 1]));
-            record(
+            record_row(
                 &model,
                 &mut summary,
-                &mut trace,
+                Some(&mut trace),
                 &Row {
                     t: t1,
                     x: u[0],

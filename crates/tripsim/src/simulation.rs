@@ -331,50 +331,30 @@ pub fn simulate_model(
                     (i.ry * share, i.ry * (1.0 - share) + i.mud_viscous_n)
                 }
             };
-            let (p, p_inertia, bhp) =
-                model.bottom_hole_pressure_pa(s.y, s.vy, i.ay, mode.bottom.is_stuck());
-            let emw = model.equivalent_mud_weight(bhp, s.y);
-            if i.hook_n > ps.peak_hook_load_n {
-                ps.peak_hook_load_n = i.hook_n;
-                ps.peak_hook_load_time_s = t;
-            }
-            ps.min_hook_load_n = ps.min_hook_load_n.min(i.hook_n);
-            ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-(p + p_inertia));
-            ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p + p_inertia);
-            ps.min_bottom_hole_pressure_pa = ps.min_bottom_hole_pressure_pa.min(bhp);
-            ps.max_bottom_hole_pressure_pa = ps.max_bottom_hole_pressure_pa.max(bhp);
-            ps.min_equivalent_mud_weight_kg_m3 = ps.min_equivalent_mud_weight_kg_m3.min(emw);
-            ps.max_equivalent_mud_weight_kg_m3 = ps.max_equivalent_mud_weight_kg_m3.max(emw);
-            ps.peak_top_acceleration_m_s2 = ps.peak_top_acceleration_m_s2.max(i.ax.abs());
-            ps.peak_bha_acceleration_m_s2 = ps.peak_bha_acceleration_m_s2.max(i.ay.abs());
-            ps.peak_top_speed_m_s = ps.peak_top_speed_m_s.max(s.vx.abs());
-            ps.peak_bha_speed_m_s = ps.peak_bha_speed_m_s.max(s.vy.abs());
-            ps.peak_tension_top_n = ps.peak_tension_top_n.max(tension_top);
-            ps.peak_tension_bottom_n = ps.peak_tension_bottom_n.max(tension_bottom);
-            ps.min_tension_bottom_n = ps.min_tension_bottom_n.min(tension_bottom);
-            if let Some(tr) = trace {
-                tr.t_s.push(t);
-                tr.x_m.push(s.x);
-                tr.y_m.push(s.y);
-                tr.vx_m_s.push(s.vx);
-                tr.vy_m_s.push(s.vy);
-                tr.ax_m_s2.push(i.ax);
-                tr.ay_m_s2.push(i.ay);
-                tr.hook_load_n.push(i.hook_n);
-                tr.tension_top_n.push(tension_top);
-                tr.tension_bottom_n.push(tension_bottom);
-                tr.guide_friction_n.push(i.rx);
-                tr.bha_friction_n.push(wall);
-                tr.mud_force_n.push(mud);
-                tr.swab_pressure_pa.push(p);
-                tr.inertial_pressure_pa.push(p_inertia);
-                tr.bottom_hole_pressure_pa.push(bhp);
-                tr.equivalent_mud_weight_kg_m3.push(emw);
-                tr.block_command_m.push(model.hoist.command_m(t));
-                tr.top_stuck.push(mode.top.is_stuck());
-                tr.bha_stuck.push(mode.bottom.is_stuck());
-                tr.gel_broken.push(mode.gel_broken);
-            }
+            record_row(
+                model,
+                ps,
+                trace,
+                &Row {
+                    t,
+                    x: s.x,
+                    y: s.y,
+                    vx: s.vx,
+                    vy: s.vy,
+                    ax: i.ax,
+                    ay: i.ay,
+                    hook: i.hook_n,
+                    tension_top,
+                    tension_bottom,
+                    guide: i.rx,
+                    wall,
+                    mud,
+                    command: model.hoist.command_m(t),
+                    top_stuck: mode.top.is_stuck(),
+                    bha_stuck: mode.bottom.is_stuck(),
+                    gel_broken: mode.gel_broken,
+                },
+            );
         };
 
     record(&mut summary, Some(&mut trace), 0.0, &y, &mode);
@@ -562,6 +542,75 @@ pub fn simulate_model(
     let e_end = model.kinetic_energy(&s_end) + model.potential_energy(&s_end);
     summary.energy_balance_error_j = (e_end - e0) - (y[4] - y[5]);
     Ok(Simulation { trace, summary })
+}
+
+/// Values of one output instant, for [`record_row`].
+pub(crate) struct Row {
+    pub(crate) t: f64,
+    pub(crate) x: f64,
+    pub(crate) y: f64,
+    pub(crate) vx: f64,
+    pub(crate) vy: f64,
+    pub(crate) ax: f64,
+    pub(crate) ay: f64,
+    pub(crate) hook: f64,
+    pub(crate) tension_top: f64,
+    pub(crate) tension_bottom: f64,
+    pub(crate) guide: f64,
+    pub(crate) wall: f64,
+    pub(crate) mud: f64,
+    pub(crate) command: f64,
+    pub(crate) top_stuck: bool,
+    pub(crate) bha_stuck: bool,
+    pub(crate) gel_broken: bool,
+}
+
+/// Update the summary's extremes with one instant and, given a trace, append it as a row.
+pub(crate) fn record_row(model: &TwoMass, ps: &mut Summary, trace: Option<&mut Trace>, r: &Row) {
+    let (p, p_inertia, bhp) = model.bottom_hole_pressure_pa(r.y, r.vy, r.ay, r.bha_stuck);
+    let emw = model.equivalent_mud_weight(bhp, r.y);
+    if r.hook > ps.peak_hook_load_n {
+        ps.peak_hook_load_n = r.hook;
+        ps.peak_hook_load_time_s = r.t;
+    }
+    ps.min_hook_load_n = ps.min_hook_load_n.min(r.hook);
+    ps.max_swab_pressure_pa = ps.max_swab_pressure_pa.max(-(p + p_inertia));
+    ps.max_surge_pressure_pa = ps.max_surge_pressure_pa.max(p + p_inertia);
+    ps.min_bottom_hole_pressure_pa = ps.min_bottom_hole_pressure_pa.min(bhp);
+    ps.max_bottom_hole_pressure_pa = ps.max_bottom_hole_pressure_pa.max(bhp);
+    ps.min_equivalent_mud_weight_kg_m3 = ps.min_equivalent_mud_weight_kg_m3.min(emw);
+    ps.max_equivalent_mud_weight_kg_m3 = ps.max_equivalent_mud_weight_kg_m3.max(emw);
+    ps.peak_top_acceleration_m_s2 = ps.peak_top_acceleration_m_s2.max(r.ax.abs());
+    ps.peak_bha_acceleration_m_s2 = ps.peak_bha_acceleration_m_s2.max(r.ay.abs());
+    ps.peak_top_speed_m_s = ps.peak_top_speed_m_s.max(r.vx.abs());
+    ps.peak_bha_speed_m_s = ps.peak_bha_speed_m_s.max(r.vy.abs());
+    ps.peak_tension_top_n = ps.peak_tension_top_n.max(r.tension_top);
+    ps.peak_tension_bottom_n = ps.peak_tension_bottom_n.max(r.tension_bottom);
+    ps.min_tension_bottom_n = ps.min_tension_bottom_n.min(r.tension_bottom);
+    let Some(tr) = trace else {
+        return;
+    };
+    tr.t_s.push(r.t);
+    tr.x_m.push(r.x);
+    tr.y_m.push(r.y);
+    tr.vx_m_s.push(r.vx);
+    tr.vy_m_s.push(r.vy);
+    tr.ax_m_s2.push(r.ax);
+    tr.ay_m_s2.push(r.ay);
+    tr.hook_load_n.push(r.hook);
+    tr.tension_top_n.push(r.tension_top);
+    tr.tension_bottom_n.push(r.tension_bottom);
+    tr.guide_friction_n.push(r.guide);
+    tr.bha_friction_n.push(r.wall);
+    tr.mud_force_n.push(r.mud);
+    tr.swab_pressure_pa.push(p);
+    tr.inertial_pressure_pa.push(p_inertia);
+    tr.bottom_hole_pressure_pa.push(bhp);
+    tr.equivalent_mud_weight_kg_m3.push(emw);
+    tr.block_command_m.push(r.command);
+    tr.top_stuck.push(r.top_stuck);
+    tr.bha_stuck.push(r.bha_stuck);
+    tr.gel_broken.push(r.gel_broken);
 }
 
 /// First time in (t0, t1] where `g` turns non-positive, by bisection on the dense output:
