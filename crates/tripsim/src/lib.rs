@@ -6,7 +6,9 @@
 //! The library holds the physics and does no file or terminal I/O. A scenario is read in two
 //! stages: [`scenario::raw`] is the file as written (units as the engineer typed them);
 //! [`scenario::Scenario`] is the validated model in SI units. [`simulation::simulate`] turns
-//! a scenario into a [`simulation::Trace`] and a [`simulation::Summary`].
+//! a scenario into a [`simulation::Trace`] and a [`simulation::Summary`] with the two-mass
+//! model; [`distributed_dynamics::simulate_distributed`] does the same on the
+//! finite-element string.
 //!
 //! Modules are named after the physics:
 //! - [`geometry`]: pipe and annulus geometry, masses, buoyancy;
@@ -19,6 +21,8 @@
 //! - [`hoisting`]: drilling line, block-speed command, prescribed hook force;
 //! - [`two_mass`]: the paper's two-mass model of platform, string and BHA;
 //! - [`distributed`]: the finite-element string (bar elements, sections, end masses);
+//! - [`distributed_dynamics`]: the finite-element string in the time domain (stress waves,
+//!   per-node stick-slip, axial force along the string);
 //! - [`modes`]: natural frequencies: two-mass closed forms, continuum references and the
 //!   generalised symmetric eigenproblem of the finite-element string;
 //! - [`integration`]: the Dormand-Prince integrator with event location.
