@@ -84,6 +84,25 @@ pub fn model_table(sc: &Scenario, d: &ModelReport) -> String {
         format!("{:.1} m/s", d.wave_speed_m_s),
     );
     let _ = writeln!(s, "dynamics");
+    let model = match &sc.model {
+        tripsim::scenario::ModelKind::TwoMass => "two-mass (the paper's model)".to_string(),
+        tripsim::scenario::ModelKind::Distributed {
+            mesh,
+            mass,
+            time_step_s,
+        } => format!(
+            "distributed: {}, {} mass, {}",
+            match mesh {
+                tripsim::distributed::Mesh::Elements(n) => format!("{n} elements"),
+                tripsim::distributed::Mesh::ElementLength(h) => format!("{h} m elements"),
+            },
+            serde_name(mass),
+            time_step_s.map_or("Courant time step".to_string(), |dt| format!(
+                "time step {dt} s"
+            ))
+        ),
+    };
+    row(&mut s, "string model", model);
     row(
         &mut s,
         "natural frequencies (two-mass, hoist holding)",
