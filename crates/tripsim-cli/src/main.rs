@@ -319,6 +319,17 @@ fn check(input: &Input, json: bool) -> Result<()> {
     let run = file.clone().into_run().ok();
     let derived = run.as_ref().map(|sc| sc.two_mass().report(sc.system()));
     let gel = tripsim::trip_speeds::gel_breaking(file.wellbore());
+    // A trip is planned (and its work estimated) as `trip` would: what it would refuse,
+    // `check` refuses.
+    let trip_plan = match run.as_ref().filter(|sc| sc.trip.is_some()) {
+        Some(sc) => {
+            let invalid = |e: &dyn std::fmt::Display| anyhow::anyhow!("invalid scenario {name}: {e}");
+            let p = tripsim::trip::plan(sc).map_err(|e| invalid(&e))?;
+            tripsim::trip::workload(sc).map_err(|e| invalid(&e))?;
+            Some(p)
+        }
+        None => None,
+    };
     if json {
         let doc = tripsim::check::document(&file)
             .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
@@ -346,6 +357,26 @@ fn check(input: &Input, json: bool) -> Result<()> {
             }
         }
         out!("{}", report::model_table(&file, derived.as_ref(), &gel));
+        if let Some(p) = &trip_plan {
+            let fills: Vec<String> = p
+                .stands
+                .iter()
+                .filter(|st| st.fill_volume_m3 > 0.0)
+                .map(|st| st.number.to_string())
+                .collect();
+            let last = p.stands.last().map_or(p.trip.from_m, |st| st.bit_end_m);
+            outln!(
+                "trip plan: {} stands, bit {} m -> {} m at rest; hole filled after stands: {}",
+                p.stands.len(),
+                tripsim::units::format_number(p.trip.from_m),
+                tripsim::units::format_number(last),
+                if fills.is_empty() {
+                    "none".to_string()
+                } else {
+                    fills.join(", ")
+                }
+            );
+        }
     }
     Ok(())
 }

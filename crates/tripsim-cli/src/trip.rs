@@ -7,7 +7,6 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt::Write as _;
 use std::path::Path;
-use tripsim::scenario::trip::MAX_TRACE_ROWS;
 use tripsim::trip::{TripRun, TripTrace};
 
 /// Columns of stands.csv, in order.
@@ -85,15 +84,6 @@ pub fn trip(
     let out = &Target::new(out, input.scenario.as_deref())?;
     let work = tripsim::trip::workload(&scenario)
         .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
-    if work.trace_rows > MAX_TRACE_ROWS {
-        anyhow::bail!(
-            "invalid scenario {name}: trip.output_interval: {} s over a trip of about {:.0} s \
-             gives {:.0} rows, more than {MAX_TRACE_ROWS:.0}",
-            t.output_interval_s,
-            work.trace_rows * t.output_interval_s,
-            work.trace_rows
-        );
-    }
     crate::bounded(work.as_workload(), allow_long)?;
     let started = std::time::Instant::now();
     let bar = ProgressBar::new(t.stands as u64);

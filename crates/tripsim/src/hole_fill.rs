@@ -44,11 +44,36 @@ pub fn level_drop_m(
     pipe_id_m: f64,
     end: PipeEnd,
 ) -> f64 {
-    let surface = match end {
-        PipeEnd::Closed => circle_area(hole_m) - circle_area(pipe_od_m),
-        PipeEnd::Open => circle_area(hole_m) - (circle_area(pipe_od_m) - circle_area(pipe_id_m)),
-    };
-    volume_m3 / surface
+    volume_m3 / free_surface_m2(hole_m, pipe_od_m, pipe_id_m, end)
+}
+
+/// Free surface of the mud level at a depth where the hole (or casing) is `hole_m` across
+/// and the string there `od_m` x `id_m`: the annulus, and with an open end the bore too
+/// (the area [`level_drop_m`] divides by), m2.
+pub fn free_surface_m2(hole_m: f64, od_m: f64, id_m: f64, end: PipeEnd) -> f64 {
+    match end {
+        PipeEnd::Closed => circle_area(hole_m) - circle_area(od_m),
+        PipeEnd::Open => circle_area(hole_m) - (circle_area(od_m) - circle_area(id_m)),
+    }
+}
+
+/// Fall of the mud level when `volume_m3` leaves an unfilled hole whose free surface is
+/// `sections` from the top down: (bottom depth along the hole, free surface above it down
+/// from the previous bottom or the surface). The volume empties the sections in turn:
+/// the fall is where their summed volume reaches it. `None` when the volume is more than
+/// all of them hold (the level would fall past the last bottom).
+pub fn level_drop_in_sections_m(volume_m3: f64, sections: &[(f64, f64)]) -> Option<f64> {
+    let mut left = volume_m3;
+    let mut top = 0.0;
+    for &(bottom, area) in sections {
+        let holds = area * (bottom - top);
+        if left <= holds {
+            return Some(top + left / area);
+        }
+        left -= holds;
+        top = bottom;
+    }
+    None
 }
 
 #[cfg(test)]
@@ -82,5 +107,24 @@ mod tests {
         assert!((level_drop_m(10.0 * annulus, h, od, id, PipeEnd::Closed) - 10.0).abs() < 1e-12);
         let open_surface = annulus + circle_area(id);
         assert!((level_drop_m(10.0 * open_surface, h, od, id, PipeEnd::Open) - 10.0).abs() < 1e-12);
+    }
+
+    /// Past the shoe the level falls over the open hole's free surface: 100 m of 8.835 in
+    /// casing annulus around 4 1/2 in pipe, pi/4 (0.224409^2 - 0.1143^2) = 0.02929135 m2,
+    /// holds 2.929135 m3; 1 m3 more falls pi/4 (0.2159^2 - 0.1143^2) = 0.02634879 m2 of
+    /// open-hole annulus by 37.95241 m (by hand), 137.95241 m in all; past the sections'
+    /// volume there is no level.
+    #[test]
+    fn level_falls_through_the_sections() {
+        let (c, h, od, id) = (8.835 * 0.0254, 0.2159, 0.1143, 0.0925);
+        let cased = free_surface_m2(c, od, id, PipeEnd::Closed);
+        let open = free_surface_m2(h, od, id, PipeEnd::Closed);
+        assert!((cased - 0.029_291_35).abs() < 1e-8 && (open - 0.026_348_79).abs() < 1e-8);
+        let well = [(100.0, cased), (1000.0, open)];
+        let d = level_drop_in_sections_m(100.0 * 0.029_291_35 + 1.0, &well).unwrap();
+        assert!((d - 137.952_41).abs() < 1e-4, "{d}");
+        let within = level_drop_in_sections_m(1.0, &well).unwrap();
+        assert!((within - 1.0 / 0.029_291_35).abs() < 1e-4, "{within}");
+        assert_eq!(level_drop_in_sections_m(30.0, &well), None);
     }
 }

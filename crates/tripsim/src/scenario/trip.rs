@@ -14,7 +14,8 @@
 //! ramp_down = "4 s"
 //! connection_time = "90 s"     # in slips: break-out and racking, or make-up
 //! empty_block_speed = "1 m/s"  # the empty block's travel during the connection
-//! fill_every = 5               # trip tank fills the hole every N stands, or "continuous"
+//! fill_every = "rule"          # trip tank fills the hole by the rule (before the loss reaches
+//!                              #   75 psi or every 5 stands), every N stands, or "continuous"
 //! take_up_time = "2 s"         # the line takes (or gives back) the string's weight
 //! pickup_height = "0.1 m"      # running in: the lift that frees the slips
 //! output_interval = "0.5 s"    # rows of the trip's trace
@@ -39,10 +40,15 @@ pub const DEFAULT_PICKUP_HEIGHT_M: f64 = 0.1;
 pub const DEFAULT_OUTPUT_INTERVAL_S: f64 = 0.5;
 /// Default fraction of the safe trip speed with `speed = "envelope"`.
 pub const DEFAULT_ENVELOPE_FRACTION: f64 = 0.8;
-/// Most rows of a trip's trace.
+/// Most rows of a trip's trace: a memory bound (the rows are held until the trip is
+/// written), which `--allow-long` does not lift.
 pub const MAX_TRACE_ROWS: f64 = 2.0e6;
+/// The fill rule's hydrostatic loss: 75 psi (US 30 CFR 250.456(c)), 75 x 6894.757 Pa.
+pub const FILL_RULE_MAX_LOSS_PA: f64 = 75.0 * crate::units::PSI_PA;
+/// The fill rule's most stands of drill pipe between fills (US 30 CFR 250.456(c)).
+pub const FILL_RULE_MAX_STANDS: u32 = 5;
 
-/// How often the trip tank fills the hole, as written: a number of stands or
+/// How often the trip tank fills the hole, as written: a number of stands, "rule" or
 /// "continuous".
 #[derive(Clone, Debug, PartialEq)]
 pub enum RawFill {
@@ -56,7 +62,7 @@ impl<'de> Deserialize<'de> for RawFill {
         impl Visitor<'_> for V {
             type Value = RawFill;
             fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                f.write_str("a whole number of stands or \"continuous\"")
+                f.write_str("a whole number of stands, \"rule\" or \"continuous\"")
             }
             fn visit_i64<E: de::Error>(self, v: i64) -> Result<RawFill, E> {
                 Ok(RawFill::Stands(v))
@@ -135,6 +141,11 @@ pub enum TripSpeed {
 pub enum TripTankFill {
     /// At the connection after every N-th stand.
     EveryStands(u32),
+    /// The fill rule of US 30 CFR 250.456(c) (mirroring API RP 59): at the connection
+    /// before the next stand would bring the hydrostatic loss to
+    /// [`FILL_RULE_MAX_LOSS_PA`], or after [`FILL_RULE_MAX_STANDS`] stands of drill pipe
+    /// since the last fill, whichever comes first (the lower loss).
+    Rule,
     /// As the string moves: the level never falls.
     Continuous,
 }
@@ -147,6 +158,9 @@ pub struct Trip {
     pub from_m: f64,
     pub to_m: f64,
     pub stands: usize,
+    /// The key that set the trip's end: `trip.to` or `trip.stands`.
+    #[serde(skip)]
+    pub end_key: &'static str,
     pub stand_length_m: f64,
     pub speed: TripSpeed,
     pub ramp_up_s: f64,
@@ -448,7 +462,7 @@ fn pickup_height_m(
     Ok(pickup_height_m)
 }
 
-/// `trip.fill_every`: a number of stands (default 1) or "continuous".
+/// `trip.fill_every`: a number of stands (default 1), "rule" or "continuous".
 fn tank_fill(t: &RawTrip) -> Result<TripTankFill, ScenarioError> {
     Ok(match &t.fill_every {
         None => TripTankFill::EveryStands(1),
@@ -460,13 +474,91 @@ fn tank_fill(t: &RawTrip) -> Result<TripTankFill, ScenarioError> {
             "stands between fills",
         )? as u32),
         Some(RawFill::Name(n)) if n == "continuous" => TripTankFill::Continuous,
+        Some(RawFill::Name(n)) if n == "rule" => TripTankFill::Rule,
         Some(RawFill::Name(n)) => {
             return Err(ScenarioError::new(
                 "trip.fill_every",
-                format!("expected a whole number of stands or \"continuous\", got \"{n}\""),
+                format!(
+                    "expected a whole number of stands, \"rule\" or \"continuous\", got \"{n}\""
+                ),
             ))
         }
     })
+}
+
+/// The trip's trace within [`MAX_TRACE_ROWS`], checked on a lower bound of the trip's
+/// time: per stand the time in the slips (the connection, or the empty block's travel at
+/// `trip.empty_block_speed` if longer), the take-up and slack-off, and the stand's travel
+/// at the highest block speed the trip can use (the cruise speed; with the envelope,
+/// `trip.max_speed` where given). The plan's time is never shorter, so a trip whose
+/// trace fits is never refused. The key named is what makes the trace too long: the
+/// output interval when the same trip would fit at the default interval, otherwise the
+/// largest part of the trip's time.
+#[allow(clippy::too_many_arguments)]
+fn trace_rows_fit(
+    stands: usize,
+    stand_length_m: f64,
+    speed: &TripSpeed,
+    connection_time_s: f64,
+    empty_block_speed_m_s: f64,
+    take_up_time_s: f64,
+    output_interval_s: f64,
+) -> Result<(), ScenarioError> {
+    use crate::units::format_number as num;
+    let n = stands as f64;
+    let block_s = stand_length_m / empty_block_speed_m_s;
+    let fastest = match *speed {
+        TripSpeed::Cruise { speed_m_s } => Some(("trip.speed", speed_m_s)),
+        TripSpeed::Envelope { max_speed_m_s, .. } => max_speed_m_s.map(|v| ("trip.max_speed", v)),
+    };
+    let parts = [
+        if connection_time_s >= block_s {
+            ("trip.connection_time", connection_time_s, "in the slips (the connection)")
+        } else {
+            ("trip.empty_block_speed", block_s, "in the slips (the empty block's travel)")
+        },
+        ("trip.take_up_time", 2.0 * take_up_time_s, "of take-up and slack-off"),
+        match fastest {
+            Some((key, v)) => (key, stand_length_m / v, "of travel at the highest block speed"),
+            None => ("trip.speed", 0.0, "of travel"),
+        },
+    ];
+    let trip_s = n * parts.iter().map(|p| p.1).sum::<f64>();
+    let rows = trip_s / output_interval_s;
+    if rows <= MAX_TRACE_ROWS {
+        return Ok(());
+    }
+    let bound = format!(
+        "more than the {} rows a trip holds in memory until it is written (a memory bound: \
+         --allow-long lifts the time bound, never this one)",
+        num(MAX_TRACE_ROWS)
+    );
+    if trip_s / DEFAULT_OUTPUT_INTERVAL_S <= MAX_TRACE_ROWS {
+        return Err(ScenarioError::new(
+            "trip.output_interval",
+            format!(
+                "{} s over a trip of at least {} s gives {} rows, {bound}; lengthen the interval",
+                num(output_interval_s),
+                num(trip_s),
+                num(rows)
+            ),
+        ));
+    }
+    let (key, per_stand_s, what) = parts
+        .iter()
+        .copied()
+        .fold(parts[0], |a, b| if b.1 > a.1 { b } else { a });
+    Err(ScenarioError::new(
+        key,
+        format!(
+            "{stands} stands with {} s {what} each make a trip of at least {} s, whose trace \
+             at trip.output_interval = {} s would have {} rows, {bound}",
+            num(per_stand_s),
+            num(trip_s),
+            num(output_interval_s),
+            num(rows)
+        ),
+    ))
 }
 
 /// Validate the `[trip]` table against the validated well, string and rig.
@@ -514,11 +606,25 @@ pub(super) fn validate(t: &RawTrip, file: &ScenarioFile) -> Result<Trip, Scenari
         DEFAULT_OUTPUT_INTERVAL_S,
         "output interval",
     )?;
+    trace_rows_fit(
+        stands,
+        stand_length_m,
+        &speed,
+        connection_time_s,
+        empty_block_speed_m_s,
+        take_up_time_s,
+        output_interval_s,
+    )?;
     Ok(Trip {
         direction,
         from_m,
         to_m,
         stands,
+        end_key: if t.to.is_some() {
+            "trip.to"
+        } else {
+            "trip.stands"
+        },
         stand_length_m,
         speed,
         ramp_up_s,

@@ -9,8 +9,10 @@ use crate::drawworks::{
 use crate::friction::wellbore_normal_force;
 use crate::geometry::buoyancy_factor;
 use crate::hoisting::{block_efficiency, derrick_load, fast_line_tension};
-use crate::hole_fill::{level_drop_m, pulled_displacement_m3_m};
-use crate::scenario::trip::{Trip, TripDirection, TripSpeed, TripTankFill};
+use crate::hole_fill::{free_surface_m2, level_drop_in_sections_m, pulled_displacement_m3_m};
+use crate::scenario::trip::{
+    Trip, TripDirection, TripSpeed, TripTankFill, FILL_RULE_MAX_LOSS_PA, FILL_RULE_MAX_STANDS,
+};
 use crate::scenario::{Rig, Scenario, ScenarioError};
 use crate::trip_speeds::{envelope, Envelope, Limit};
 use crate::GRAVITY_M_S2;
@@ -109,6 +111,28 @@ impl HoistingReport {
     }
 }
 
+/// Why the trip tank fills the hole at a stand's connection.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FillReason {
+    /// `trip.fill_every = N`: the N-th stand since the last fill.
+    EveryStands,
+    /// The rule: the fifth stand of drill pipe since the last fill.
+    RuleStands,
+    /// The rule: the next stand would bring the hydrostatic loss to 75 psi.
+    RuleLoss,
+}
+
+impl FillReason {
+    pub fn name(self) -> &'static str {
+        match self {
+            FillReason::EveryStands => "every_stands",
+            FillReason::RuleStands => "rule_stands",
+            FillReason::RuleLoss => "rule_loss",
+        }
+    }
+}
+
 /// Static hook loads of the string with the bit at one depth, in a straight hole.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct StaticLoads {
@@ -166,13 +190,38 @@ pub fn block_mass_kg(s: &Scenario) -> f64 {
     s.rig.travelling_mass_kg()
 }
 
+/// Length one stand of `stand_m` (unstretched, as the joints are measured) takes in the
+/// hanging string whose drill pipe carries `pipe_top_force_n` at its top (the buoyed
+/// weight along the hole below it): stretched by the tension there, less (out: the stand
+/// is the top of the string) or plus (in: it hangs above it) half its own buoyed weight
+/// along the hole, L_s (1 + (F_top -+ w L_s / 2) / EA) (Hooke's law integrated over the
+/// stand's linearly varying tension).
+pub fn hanging_stand_m(s: &Scenario, pipe_top_force_n: f64, stand_m: f64, joins: bool) -> f64 {
+    let st = &s.string;
+    let ea = st.youngs_modulus_pa
+        * crate::geometry::ring_area(st.pipe_outer_diameter_m, st.pipe_inner_diameter_m);
+    let w = st.pipe_mass_per_length_kg_m
+        * GRAVITY_M_S2
+        * buoyancy_factor(s.mud.density_kg_m3, st.steel_density_kg_m3)
+        * s.well.inclination_rad.cos();
+    let half = 0.5 * w * stand_m;
+    let f = pipe_top_force_n + if joins { half } else { -half };
+    stand_m * (1.0 + f / ea)
+}
+
 /// One stand of the plan.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct StandPlan {
     /// 1 for the first stand moved.
     pub number: usize,
+    /// Bit depth at rest in the slips before and after the stand, measured: the string
+    /// hangs stretched, so each stand moves the bit by its length as it hangs
+    /// ([`hanging_stand_m`]), and over a trip out the bit recovers the string's static
+    /// stretch (running in, it takes it on). The run's models are these strings.
     pub bit_start_m: f64,
     pub bit_end_m: f64,
+    /// The stand's length as it hangs: what leaves the string (out) or joins it (in).
+    pub hanging_stand_m: f64,
     /// Length of the string that moves: at the start (out) or after the make-up (in).
     pub moving_string_m: f64,
     /// Static loads of the moving string.
@@ -192,6 +241,8 @@ pub struct StandPlan {
     pub displaced_volume_m3: f64,
     /// Volume the trip tank puts back into the hole at this stand's connection (out), m3.
     pub fill_volume_m3: f64,
+    /// Why the hole is filled at this stand's connection (None: not filled there).
+    pub fill_reason: Option<FillReason>,
     /// Fall of the mud level at the end of the stand, before any fill at its connection
     /// (along the hole), m.
     pub level_drop_m: f64,
@@ -255,7 +306,11 @@ pub fn one_way_work_j(
 ///
 /// # Errors
 ///
-/// A scenario without `[trip]`; an envelope that allows no safe speed at a stand's depths.
+/// A scenario without `[trip]`; an envelope that allows no safe speed at a stand's depths;
+/// a stand sequence that the string's stretch takes past the BHA (out) or the hole's
+/// bottom (in), naming `trip.to` or `trip.stands`; a hole fill that lets the level fall
+/// to the BHA, or (the rule) one stand whose loss alone reaches 75 psi, naming
+/// `trip.fill_every` and the stand.
 pub fn plan(s: &Scenario) -> Result<TripPlan, ScenarioError> {
     let trip = s
         .trip
@@ -281,13 +336,9 @@ pub fn plan(s: &Scenario) -> Result<TripPlan, ScenarioError> {
         st.pipe_inner_diameter_m,
         st.end,
     );
-    let top_hole_m = if s.well.casing_shoe_depth_m > 0.0 {
-        s.well.casing_inner_diameter_m
-    } else {
-        s.well.hole_diameter_m
-    };
+    let mut fill = HoleFill::new(s, &trip, displacement_m3_m * ls);
+    let bha_m = st.bha_length_m();
     let mut stands = Vec::with_capacity(n);
-    let mut unfilled_m3 = 0.0;
     let block_weight_n = block_mass_kg(s) * g;
     let ramps_speed = if trip.ramp_up_s + trip.ramp_down_s > 0.0 {
         2.0 * ls / (trip.ramp_up_s + trip.ramp_down_s)
@@ -295,9 +346,23 @@ pub fn plan(s: &Scenario) -> Result<TripPlan, ScenarioError> {
         f64::INFINITY
     };
     let mut connection_total_s = 0.0;
+    let mut bit_m = trip.from_m;
     for k in 0..n {
-        let bit_start_m = trip.from_m - sign * k as f64 * ls;
-        let bit_end_m = bit_start_m - sign * ls;
+        let bit_start_m = bit_m;
+        // The drill pipe's top carries the buoyed weight along the hole of the string
+        // below it (the model's static tension there).
+        let top_force_n = static_loads(s, bit_start_m, 0.0).axial_weight_n;
+        let hanging = hanging_stand_m(s, top_force_n, ls, trip.direction == TripDirection::In);
+        let bit_end_m = bit_start_m - sign * hanging;
+        stand_fits(s, &trip, k, bit_end_m, bha_m)?;
+        bit_m = bit_end_m;
+        // Where the next stand would leave the bit (the fill rule looks one stand ahead).
+        let next_bit_end_m = if k + 1 < n {
+            let f = static_loads(s, bit_end_m, 0.0).axial_weight_n;
+            bit_end_m - sign * hanging_stand_m(s, f, ls, trip.direction == TripDirection::In)
+        } else {
+            bit_end_m
+        };
         let moving_string_m = bit_start_m.max(bit_end_m);
         let loads = static_loads(s, moving_string_m, s.friction.kinetic_coefficient);
         let StandSpeed {
@@ -314,25 +379,11 @@ pub fn plan(s: &Scenario) -> Result<TripPlan, ScenarioError> {
             ramps_speed,
         )?;
         let displaced_volume_m3 = displacement_m3_m * ls;
-        let (level_drop, fill_volume_m3) = match (trip.direction, trip.fill) {
-            (TripDirection::In, _) | (TripDirection::Out, TripTankFill::Continuous) => (0.0, 0.0),
-            (TripDirection::Out, TripTankFill::EveryStands(every)) => {
-                unfilled_m3 += displaced_volume_m3;
-                let drop = level_drop_m(
-                    unfilled_m3,
-                    top_hole_m,
-                    st.pipe_outer_diameter_m,
-                    st.pipe_inner_diameter_m,
-                    st.end,
-                );
-                let fill = if (k + 1) % every as usize == 0 || k + 1 == n {
-                    std::mem::take(&mut unfilled_m3)
-                } else {
-                    0.0
-                };
-                (drop, fill)
-            }
-        };
+        let StandFill {
+            level_drop_m: level_drop,
+            fill_volume_m3,
+            reason: fill_reason,
+        } = fill.stand(k, bit_end_m, next_bit_end_m)?;
         let empty_block_speed = match power {
             Some(p) => trip
                 .empty_block_speed_m_s
@@ -353,6 +404,7 @@ pub fn plan(s: &Scenario) -> Result<TripPlan, ScenarioError> {
             number: k + 1,
             bit_start_m,
             bit_end_m,
+            hanging_stand_m: hanging,
             moving_string_m,
             loads,
             hoisting,
@@ -362,11 +414,9 @@ pub fn plan(s: &Scenario) -> Result<TripPlan, ScenarioError> {
             drawworks_speed_m_s,
             displaced_volume_m3,
             fill_volume_m3,
+            fill_reason,
             level_drop_m: level_drop,
-            level_pressure_loss_pa: s.mud.density_kg_m3
-                * g
-                * level_drop
-                * s.well.inclination_rad.cos(),
+            level_pressure_loss_pa: fill.pa_per_m * level_drop,
             empty_block_time_s,
             connection_s,
         });
@@ -386,6 +436,241 @@ pub fn plan(s: &Scenario) -> Result<TripPlan, ScenarioError> {
         textbook,
         connection_total_s,
     })
+}
+
+/// Stand `k` (0-based) leaves the bit at `bit_end_m`: pulling out, with drill pipe still
+/// above the BHA (the run rebuilds the string without the stand; a trip here handles
+/// drill-pipe stands), running in, above the hole's bottom.
+fn stand_fits(
+    s: &Scenario,
+    trip: &Trip,
+    k: usize,
+    bit_end_m: f64,
+    bha_m: f64,
+) -> Result<(), ScenarioError> {
+    use crate::units::format_number as num;
+    let ls = trip.stand_length_m;
+    let nominal_m = trip.from_m - trip.direction.sign() * (k + 1) as f64 * ls;
+    let stretch = (bit_end_m - nominal_m).abs();
+    let why = match trip.direction {
+        TripDirection::Out if bit_end_m <= bha_m => format!(
+            "pulling stand {} of {} takes the bit to {} m, bringing the top of the {} m BHA to \
+             the rotary table: the string hanging from {} m recovers its static stretch as it \
+             is pulled ({} m by then), so the bit rises that much more than the {} m stands \
+             measure; a trip here handles drill-pipe stands: end it at most {} stands out",
+            k + 1,
+            trip.stands,
+            num(bit_end_m),
+            num(bha_m),
+            num(trip.from_m),
+            num(stretch),
+            num(ls),
+            k
+        ),
+        TripDirection::In if bit_end_m > s.well.hole_depth_m => format!(
+            "running in stand {} of {} takes the bit to {} m, below the hole depth {} m \
+             (`well.depth`): the string takes on its static stretch as it is run in ({} m by \
+             then), so the bit goes down that much more than the {} m stands measure; end the \
+             trip at most {} stands in",
+            k + 1,
+            trip.stands,
+            num(bit_end_m),
+            num(s.well.hole_depth_m),
+            num(stretch),
+            num(ls),
+            k
+        ),
+        _ => return Ok(()),
+    };
+    Err(ScenarioError::new(trip.end_key, why))
+}
+
+/// The mud level of a trip out as the trip tank leaves it, stand by stand.
+struct HoleFill {
+    fill: TripTankFill,
+    direction: TripDirection,
+    /// Volume each stand takes out of the hole, m3.
+    stand_m3: f64,
+    /// Volume taken out since the last fill, m3, and the stands since.
+    unfilled_m3: f64,
+    unfilled_stands: u32,
+    /// Geometry of the free surface: casing inner diameter and shoe, open hole; the string
+    /// from the top down as (length, outer and inner diameter), the drill pipe's length
+    /// left open (it is what is above the BHA), and the pipe's end.
+    casing_id_m: f64,
+    shoe_m: f64,
+    hole_m: f64,
+    pipe_od_m: f64,
+    pipe_id_m: f64,
+    bha: Vec<(f64, f64, f64)>,
+    end: crate::swab::PipeEnd,
+    /// Hydrostatic loss per metre of level fall along the hole, Pa/m.
+    pa_per_m: f64,
+    bha_m: f64,
+}
+
+/// The level at the end of a stand, before any fill at its connection, and the fill there.
+struct StandFill {
+    level_drop_m: f64,
+    fill_volume_m3: f64,
+    reason: Option<FillReason>,
+}
+
+impl HoleFill {
+    fn new(s: &Scenario, trip: &Trip, stand_m3: f64) -> Self {
+        let w = &s.well;
+        let st = &s.string;
+        Self {
+            fill: trip.fill,
+            direction: trip.direction,
+            stand_m3,
+            unfilled_m3: 0.0,
+            unfilled_stands: 0,
+            casing_id_m: w.casing_inner_diameter_m,
+            shoe_m: w.casing_shoe_depth_m,
+            hole_m: w.hole_diameter_m,
+            pipe_od_m: st.pipe_outer_diameter_m,
+            pipe_id_m: st.pipe_inner_diameter_m,
+            bha: st
+                .bha
+                .iter()
+                .map(|b| (b.length_m, b.outer_diameter_m, b.inner_diameter_m))
+                .collect(),
+            end: st.end,
+            pa_per_m: s.mud.density_kg_m3 * GRAVITY_M_S2 * w.inclination_rad.cos(),
+            bha_m: st.bha_length_m(),
+        }
+    }
+
+    /// Fall of the level with `volume_m3` out of the hole with the bit at `bit_m`, m: over
+    /// the free surface around the drill pipe, then around the BHA's sections, in the
+    /// casing down to the shoe and in the open hole below it. `None` when the level would
+    /// fall to the bit (the annulus above it empty).
+    fn level_m(&self, volume_m3: f64, bit_m: f64) -> Option<f64> {
+        let mut string = vec![(bit_m - self.bha_m, self.pipe_od_m, self.pipe_id_m)];
+        let mut z = bit_m - self.bha_m;
+        for &(len, od, id) in &self.bha {
+            z += len;
+            string.push((z, od, id));
+        }
+        let mut bottoms: Vec<f64> = string.iter().map(|p| p.0).collect();
+        if self.shoe_m > 0.0 && self.shoe_m < bit_m {
+            bottoms.push(self.shoe_m);
+        }
+        bottoms.retain(|&b| b > 0.0);
+        bottoms.sort_by(f64::total_cmp);
+        let mut top = 0.0;
+        let mut sections = Vec::with_capacity(bottoms.len());
+        for b in bottoms {
+            if b <= top {
+                continue;
+            }
+            let mid = 0.5 * (top + b);
+            let hole = if mid < self.shoe_m {
+                self.casing_id_m
+            } else {
+                self.hole_m
+            };
+            let (_, od, id) = string
+                .iter()
+                .copied()
+                .find(|p| mid < p.0)
+                .unwrap_or((bit_m, self.pipe_od_m, self.pipe_id_m));
+            sections.push((b, free_surface_m2(hole, od, id, self.end)));
+            top = b;
+        }
+        level_drop_in_sections_m(volume_m3, &sections).filter(|&d| d < bit_m)
+    }
+
+    /// Stand `k` (0-based) pulled, the bit at `bit_end_m`: the level it leaves and whether
+    /// the tank fills the hole at its connection. The hole is filled when the rule (or
+    /// `trip.fill_every`) says so and only then, the last stand too. The rule looks at the
+    /// next stand with the bit where that stand leaves it, `next_bit_end_m` (the last
+    /// stand: where this one does; the collars that follow are filled continuously).
+    ///
+    /// # Errors
+    ///
+    /// A level that would fall to the bit (the annulus above it empty, the bottom-hole
+    /// pressure below zero); under the rule, one stand whose loss alone reaches 75 psi (no
+    /// fill at a connection can keep it).
+    fn stand(
+        &mut self,
+        k: usize,
+        bit_end_m: f64,
+        next_bit_end_m: f64,
+    ) -> Result<StandFill, ScenarioError> {
+        use crate::units::format_number as num;
+        let every = match (self.direction, self.fill) {
+            (TripDirection::In, _) | (_, TripTankFill::Continuous) => {
+                return Ok(StandFill {
+                    level_drop_m: 0.0,
+                    fill_volume_m3: 0.0,
+                    reason: None,
+                })
+            }
+            (TripDirection::Out, TripTankFill::EveryStands(n)) => n,
+            (TripDirection::Out, TripTankFill::Rule) => FILL_RULE_MAX_STANDS,
+        };
+        self.unfilled_m3 += self.stand_m3;
+        self.unfilled_stands += 1;
+        let Some(level) = self.level_m(self.unfilled_m3, bit_end_m) else {
+            return Err(ScenarioError::new(
+                "trip.fill_every",
+                format!(
+                    "stand {}: {} stands pulled since the hole was last filled take {} m3 out of \
+                     it, more than the annulus above the bit (at {} m) holds: the level would \
+                     fall to the bit and the bottom-hole pressure below zero; fill the hole \
+                     more often (for example fill_every = \"rule\")",
+                    k + 1,
+                    self.unfilled_stands,
+                    num(self.unfilled_m3),
+                    num(bit_end_m)
+                ),
+            ));
+        };
+        let loss = self.pa_per_m * level;
+        let reason = if self.fill == TripTankFill::Rule {
+            if loss >= FILL_RULE_MAX_LOSS_PA {
+                return Err(ScenarioError::new(
+                    "trip.fill_every",
+                    format!(
+                        "stand {}: one stand ({} m3) lowers the level by {} m, a hydrostatic \
+                         loss of {} MPa, past the rule's 75 psi ({} MPa) before any connection \
+                         could fill the hole; fill continuously (fill_every = \"continuous\")",
+                        k + 1,
+                        num(self.stand_m3),
+                        num(level),
+                        num(loss * 1e-6),
+                        num(FILL_RULE_MAX_LOSS_PA * 1e-6)
+                    ),
+                ));
+            }
+            // The next stand unfilled (None: it would empty the annulus, a loss past any
+            // bound).
+            let next = self.level_m(self.unfilled_m3 + self.stand_m3, next_bit_end_m);
+            let next_loss = next.map_or(f64::INFINITY, |d| self.pa_per_m * d);
+            if next_loss >= FILL_RULE_MAX_LOSS_PA {
+                Some(FillReason::RuleLoss)
+            } else if self.unfilled_stands >= every {
+                Some(FillReason::RuleStands)
+            } else {
+                None
+            }
+        } else {
+            (self.unfilled_stands >= every).then_some(FillReason::EveryStands)
+        };
+        let fill_volume_m3 = if reason.is_some() {
+            self.unfilled_stands = 0;
+            std::mem::take(&mut self.unfilled_m3)
+        } else {
+            0.0
+        };
+        Ok(StandFill {
+            level_drop_m: level,
+            fill_volume_m3,
+            reason,
+        })
+    }
 }
 
 /// A stand's cruise speed, what set it, and the envelope's and the drawworks' speeds.

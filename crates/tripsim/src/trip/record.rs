@@ -234,6 +234,25 @@ impl TripRecorder {
         }
     }
 
+    /// The state at rest in the slips before the first step: the bit at `bit_depth_m`
+    /// (measured), the hook load `hook_load_n` (the block), the level full, no mud force:
+    /// the bottom-hole pressure is the hydrostatic rho g TVD and the EMW the mud's density.
+    /// Rows over a rest before anything moves (the first connection of a trip in) show it.
+    pub fn start_at_rest(&mut self, bit_depth_m: f64, hook_load_n: f64) {
+        let tvd = bit_depth_m * self.cos_inclination;
+        let bhp_pa = self.level_pa_per_m * bit_depth_m;
+        self.last_row = Row {
+            bit_depth_m,
+            hook_load_n,
+            top_speed_m_s: 0.0,
+            bit_speed_m_s: 0.0,
+            pressure_change_pa: 0.0,
+            bhp_pa,
+            emw_kg_m3: bhp_pa / (GRAVITY_M_S2 * tvd),
+            level_drop_m: 0.0,
+        };
+    }
+
     /// The hook load of the last instant or row.
     pub fn last_hook_load_n(&self) -> f64 {
         self.last_row.hook_load_n

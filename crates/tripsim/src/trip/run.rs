@@ -28,8 +28,9 @@
 //! between slips and block is taken as rigid while the line gives its load to the slips);
 //! running in, the new stand joins it when the slips are pulled (rigid during the
 //! take-up, its weight in air added to the hook). A stand is 28 m of pipe as measured,
-//! unstretched; in the hanging string it is longer by its static stretch
-//! (`hanging_stand_m`), which is what the model loses or gains, so that over a trip the
+//! unstretched; in the hanging string it is longer by its static stretch (the plan's
+//! [`super::plan::hanging_stand_m`]), which is what the model loses or gains: the plan's
+//! bit depths are the run's models, one stand sequence for both, so that over a trip the
 //! bit recovers (out) or takes on (in) the string's static stretch. Material point by
 //! material point, the displacement from the new model's static state is the old one less
 //! that length (out) or plus it (in); velocities carry over, memory variables keep their strain,
@@ -44,7 +45,7 @@ use crate::distributed::{DistributedError, Mesh};
 use crate::drawworks::TON_MILE_J;
 use crate::hoisting::{block_efficiency, Hoist, LineDrive, SpeedProfile};
 use crate::model::{builder, StringModel};
-use crate::scenario::trip::{Trip, TripDirection};
+use crate::scenario::trip::{Trip, TripDirection, MAX_TRACE_ROWS};
 use crate::scenario::{ModelKind, Scenario, ScenarioError};
 use crate::sim::{CarriedState, SimError, Simulator};
 use crate::GRAVITY_M_S2;
@@ -316,9 +317,33 @@ fn motion_time_s(p: &StandPlan, s: &Scenario) -> f64 {
     2.0 * t.take_up_time_s + lift + trapezoid + 0.5 * MAX_STOP_WAIT_S
 }
 
-/// The work of a trip, estimated from the plan: motion and slack-off are stepped, rests
-/// (once the string is at rest) are stepped over; a few seconds of settling are counted
-/// per stand.
+/// Settling counted per connection of a string that comes to rest, s: the bounce on the
+/// line and the string's ringing after the slips are set decay within a few seconds when
+/// the wall's static friction can hold every node (the rest is then stepped over).
+pub const SETTLE_S: f64 = 10.0;
+
+/// Whether the string can come to rest in the slips, so that its rests are stepped over:
+/// every node needs the wall's static friction to hold it (a static coefficient and a
+/// normal force: an inclined hole, or a drag factor). Without it (a vertical hole) nothing
+/// but the mud holds the string below the slips: its ringing decays but need not stop, and
+/// a rest may be stepped through to its end.
+fn comes_to_rest(s: &Scenario) -> bool {
+    let normal = crate::friction::wellbore_normal_force(
+        s.friction.normal_force,
+        1.0,
+        s.well.inclination_rad,
+    );
+    s.friction.static_coefficient > 0.0 && normal > 1e-9
+}
+
+/// The work of a trip, estimated from the plan: motion and slack-off are stepped; of each
+/// connection, a string that comes to rest ([`comes_to_rest`]) steps [`SETTLE_S`] (or the
+/// connection, if shorter) and the rest is stepped over, while a string that cannot be
+/// held steps the whole connection.
+///
+/// # Errors
+///
+/// What the plan refuses; a trace longer than [`MAX_TRACE_ROWS`] (`trip.output_interval`).
 pub fn workload(s: &Scenario) -> Result<TripWorkload, TripError> {
     let p = plan(s)?;
     let tm = TripModel::of(s);
@@ -326,13 +351,20 @@ pub fn workload(s: &Scenario) -> Result<TripWorkload, TripError> {
     let model = build(s, tm.mesh, first, s.mud.gel_strength_pa, 1)?;
     let dt = tm.step_for(&model);
     let nodes_per_m = model.node_count() as f64 / first;
+    let held = comes_to_rest(s);
     let (mut node_steps, mut steps, mut time) = (0.0, 0.0, 0.0);
     for st in &p.stands {
-        let t = motion_time_s(st, s) + 10.0;
+        let motion = motion_time_s(st, s);
+        let resting = if held {
+            SETTLE_S.min(st.connection_s)
+        } else {
+            st.connection_s
+        };
+        let t = motion + resting;
         let n = (nodes_per_m * st.moving_string_m).max(2.0);
         steps += t / dt;
         node_steps += n * t / dt;
-        time += t + st.connection_s;
+        time += motion + st.connection_s;
     }
     let (key, value) = match (&s.model, tm.mesh) {
         (ModelKind::Distributed { .. }, Mesh::ElementLength(h)) => (
@@ -342,31 +374,32 @@ pub fn workload(s: &Scenario) -> Result<TripWorkload, TripError> {
         (ModelKind::Distributed { .. }, Mesh::Elements(n)) => ("model.elements", n.to_string()),
         (ModelKind::TwoMass, _) => ("trip.stands", p.stands.len().to_string()),
     };
+    let interval_s = p.trip.output_interval_s;
+    let trace_rows = time / interval_s;
+    if trace_rows > MAX_TRACE_ROWS {
+        use crate::units::format_number as num;
+        return Err(ScenarioError::new(
+            "trip.output_interval",
+            format!(
+                "{} s over a trip of about {} s gives {} trace rows, more than the {} rows a \
+                 trip holds in memory until it is written (a memory bound: --allow-long lifts \
+                 the time bound, never this one); lengthen the interval",
+                num(interval_s),
+                num(time),
+                num(trace_rows),
+                num(MAX_TRACE_ROWS)
+            ),
+        )
+        .into());
+    }
     Ok(TripWorkload {
         node_steps,
         steps,
         estimated_seconds: node_steps * SECONDS_PER_NODE_STEP + steps * SECONDS_PER_STEP,
-        trace_rows: time / s.trip.as_ref().expect("a trip").output_interval_s,
+        trace_rows,
         key: key.to_string(),
         value,
     })
-}
-
-/// Length one stand of `stand_m` (unstretched, as the joints are measured) takes in the
-/// hanging string at the top of `model`'s drill pipe: stretched by the tension there,
-/// less (out: the stand is the top of the string) or plus (in: it hangs above it) half its
-/// own buoyed weight along the hole: L_s (1 + (F_top -+ w L_s / 2) / EA).
-fn hanging_stand_m(s: &Scenario, model: &StringModel, stand_m: f64, joins: bool) -> f64 {
-    let st = &s.string;
-    let ea = st.youngs_modulus_pa
-        * crate::geometry::ring_area(st.pipe_outer_diameter_m, st.pipe_inner_diameter_m);
-    let w = st.pipe_mass_per_length_kg_m
-        * GRAVITY_M_S2
-        * crate::geometry::buoyancy_factor(s.mud.density_kg_m3, st.steel_density_kg_m3)
-        * s.well.inclination_rad.cos();
-    let half = 0.5 * w * stand_m;
-    let f = model.pipe_top_static_force_n + if joins { half } else { -half };
-    stand_m * (1.0 + f / ea)
 }
 
 /// The model of the string with the bit at `bit_depth_m` and the gel `gel_pa`.
@@ -527,8 +560,6 @@ struct Driver<'a> {
     most_nodes: usize,
     rest_skipped_s: f64,
     stand: usize,
-    /// Bit depth of the model before the last stand joined it (running in).
-    carried_from_depth_m: f64,
     /// Increase of the static hook load since the take-up that the line has yet to take
     /// (running in: the joined stand), N.
     line_gain_n: f64,
@@ -587,7 +618,21 @@ impl Driver<'_> {
             phase,
             t_s: self.now(),
             source,
-        })
+        })?;
+        // The simulator checks its own bottom-hole pressure; the trip's is lower by the
+        // unfilled level, and a negative one leaves the model (the mud column would part).
+        let low = self.rec.extremes.min_bottom_hole_pressure;
+        if low.value < 0.0 {
+            return Err(TripError::Validity {
+                stand: self.stand,
+                t_s: low.t_s,
+                reason: format!(
+                    "{phase}: the bottom-hole pressure with the unfilled level fell below zero: \
+                     the mud column would part, outside the model"
+                ),
+            });
+        }
+        Ok(())
     }
 
     /// Close the energy account of the current simulator into the trip's.
@@ -824,7 +869,6 @@ impl<'a> Driver<'a> {
             most_nodes: nodes0,
             rest_skipped_s: 0.0,
             stand: 1,
-            carried_from_depth_m: 0.0,
             line_gain_n: 0.0,
             block_weight_n: block_mass_kg(s) * g,
             cos_i,
@@ -833,6 +877,7 @@ impl<'a> Driver<'a> {
             slips_set_at: 0.0,
             trip,
         };
+        d.rec.start_at_rest(d.trip.from_m, d.block_weight_n);
         let drive = line_drive(s, d.sim.model(), d.pickup_crown_m(), 0.0, d.block_weight_n);
         let profile = SpeedProfile::new(0.0, 1.0, 0.0, 0.0, 0.0);
         d.sim.set_hoist(Hoist::Line { drive, profile });
@@ -893,7 +938,7 @@ impl<'a> Driver<'a> {
             prev.time_in_slips_s = t_release - self.slips_set_at;
         }
         if self.trip.direction == TripDirection::In {
-            self.join_stand(k, crown, gel_pa)?;
+            self.join_stand(k, sp, crown, gel_pa)?;
         }
         let motion = self.stand_motion(k, sp, crown)?;
         // Set the slips.
@@ -935,12 +980,16 @@ impl<'a> Driver<'a> {
 
     /// Running in: stand `k` joins the model when the slips are pulled, with the gel
     /// `gel_pa` re-formed over the rest.
-    fn join_stand(&mut self, k: usize, crown_m: f64, gel_pa: f64) -> Result<(), TripError> {
+    fn join_stand(
+        &mut self,
+        k: usize,
+        sp: &StandPlan,
+        crown_m: f64,
+        gel_pa: f64,
+    ) -> Result<(), TripError> {
         let s = self.s;
-        let joins = hanging_stand_m(s, self.sim.model(), self.trip.stand_length_m, true);
-        self.carried_from_depth_m = self.sim.model().bit_depth_m();
-        let depth = self.carried_from_depth_m + joins;
-        let model = build(s, self.tm.mesh, depth, gel_pa, k + 1)?;
+        let joins = sp.hanging_stand_m;
+        let model = build(s, self.tm.mesh, sp.bit_end_m, gel_pa, k + 1)?;
         let state = carry(&self.sim, &model, -joins, true);
         let f = self.line_force();
         let w_before = self.sim.model().static_hook_load_n;
@@ -961,7 +1010,6 @@ impl<'a> Driver<'a> {
         sp: &StandPlan,
         crown_m: f64,
     ) -> Result<StandMotion, TripError> {
-        let s = self.s;
         let ls = self.trip.stand_length_m;
         let out = self.trip.direction == TripDirection::Out;
         // The level falls with the steel leaving the hole (out).
@@ -985,11 +1033,7 @@ impl<'a> Driver<'a> {
         // lowered). Aiming at the table rather than one stand from wherever the top
         // started keeps what the wall friction locks into each racked stand (out: the
         // stand is that much longer than it hangs) from adding up over the trip.
-        let hanging = if out {
-            hanging_stand_m(s, self.sim.model(), ls, false)
-        } else {
-            self.sim.model().bit_depth_m() - self.carried_from_depth_m
-        };
+        let hanging = sp.hanging_stand_m;
         let top_target_m = if out { hanging } else { 0.0 };
         let travel = top_target_m - self.sim.displacements_m()[0];
         let [_, t1, t2, t3] = self.command(
@@ -1035,9 +1079,8 @@ impl<'a> Driver<'a> {
         let block_rise = self.sim.displacements_m()[0];
         let crown_set = s.rig.line.crown_to_block_m - block_rise;
         let gel_next = self.gel_after(2.0 * take_up_s + sp.connection_s);
-        let leaves = hanging_stand_m(s, self.sim.model(), ls, false);
-        let depth = self.sim.model().bit_depth_m() - leaves;
-        let model = build(s, self.tm.mesh, depth, gel_next, k + 2)?;
+        let leaves = sp.hanging_stand_m;
+        let model = build(s, self.tm.mesh, sp.bit_end_m, gel_next, k + 2)?;
         let state = carry(&self.sim, &model, leaves, false);
         let f = self.line_force();
         self.switch(model, &state)?;
