@@ -189,3 +189,58 @@ fn check_json_reports_hoisting_and_the_plan() {
     assert!((mx - w * 14.0 / 10.0).abs() < 1e-6 * w);
     assert_eq!(doc["trip_plan"]["stands"].as_array().unwrap().len(), 155);
 }
+
+/// `check` plans the trip as `trip` runs it: a trip that the string's recovered stretch
+/// takes into the BHA, a fill that would empty the annulus above the bit, and a trace past
+/// the rows a trip holds in memory are refused by `check` and by `trip` alike, before
+/// anything runs, naming the key (and the stand), with readable numbers; `trip` writes
+/// nothing.
+#[test]
+fn check_refuses_what_trip_would_refuse() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("out.toml"), TRIP_OUT).unwrap();
+    for (sets, key, detail) in [
+        (
+            &["well.bit_depth=4494 m", "trip.to=154 m"][..],
+            "trip.to",
+            "stand 155 of 155",
+        ),
+        (&["trip.fill_every=1000"][..], "trip.fill_every", "stand 116"),
+        (
+            &["trip.connection_time=1e30 s"][..],
+            "trip.connection_time",
+            "--allow-long lifts the time bound, never this one",
+        ),
+    ] {
+        for command in ["check", "trip"] {
+            let mut args = vec![command, "out.toml"];
+            for s in sets {
+                args.extend(["--set", s]);
+            }
+            if command == "trip" {
+                args.extend(["--out", "out-trip"]);
+            }
+            let o = tripsim(d, &args);
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert!(!o.status.success(), "tripsim {args:?} should fail");
+            assert!(err.contains(key) && err.contains(detail), "{args:?}: {err}");
+            assert!(!err.contains("0000000"), "a long number in: {err}");
+            assert!(!d.join("out-trip").exists(), "an output was written");
+        }
+    }
+}
+
+/// `check` prints the plan's stands and where the hole is filled: by the rule, after
+/// every 4th stand and stand 154 (the hand numbers are in the library's tests).
+#[test]
+fn check_names_the_stands_where_the_rule_fills() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("out.toml"), TRIP_OUT).unwrap();
+    let out = ok(dir.path(), &["check", "out.toml"]);
+    let mut stands: Vec<String> = (1..=38).map(|i| (4 * i).to_string()).collect();
+    stands.push("154".to_string());
+    let line = format!("hole filled after stands: {}", stands.join(", "));
+    assert!(out.contains(&line), "{out}");
+    assert!(out.contains("trip plan: 155 stands, bit 4500 m -> 155.5 m"), "{out}");
+}

@@ -905,3 +905,34 @@ fn trip_in_rows_before_the_first_stand_carry_the_state_at_rest() {
         assert!((tr.hook_load_n[i] - 30_000.0 * G).abs() < 1e-6);
     }
 }
+
+/// The work estimate against the steps a trip takes. In a vertical hole with a
+/// Newtonian mud (no wall friction, no gel, no yield stress) nothing holds the
+/// distributed string below the slips: it rings through each 300 s connection and no rest
+/// is stepped over, so every connection is stepped to its end; the estimate counts them
+/// (before, it counted 10 s of settling per connection, about 82 s of the 372 s stepped
+/// per stand: 4.6 times low). The steps are then known but for the wait for the top to
+/// stop (the estimate takes half its 15 s bound), a few seconds in 372 s per stand: within
+/// 5 %. In the same hole inclined 30 deg the wall's static friction brings the string to
+/// rest and the connections are stepped over: the estimate counts 10 s of settling and
+/// the whole wait, so it is high, never low.
+#[test]
+fn workload_counts_the_rests_a_string_cannot_be_held_through() {
+    for (inclination, low, high) in [(0.0, 0.95, 1.05), (30.0, 0.5, 1.0)] {
+        let text = base(
+            inclination,
+            &trip_table("out", "400 m", 2, "0.5 m/s", "output_interval = \"1 s\""),
+        )
+        .replace("connection_time = \"60 s\"", "connection_time = \"300 s\"")
+            + "\n[model]\nkind = \"distributed\"\nelement_length = \"10 m\"\n";
+        let s = scenario(&text);
+        let w = tripsim::trip::workload(&s).unwrap();
+        let r = trip(&s);
+        let ratio = r.summary.steps as f64 / w.steps;
+        eprintln!(
+            "inclination {inclination} deg: {} steps, estimate {:.0}, ratio {ratio:.3}, rest skipped {} s",
+            r.summary.steps, w.steps, r.summary.rest_skipped_s
+        );
+        assert!(ratio > low && ratio <= high, "ratio {ratio}");
+    }
+}
