@@ -323,7 +323,8 @@ fn check(input: &Input, json: bool) -> Result<()> {
     // `check` refuses.
     let trip_plan = match run.as_ref().filter(|sc| sc.trip.is_some()) {
         Some(sc) => {
-            let invalid = |e: &dyn std::fmt::Display| anyhow::anyhow!("invalid scenario {name}: {e}");
+            let invalid =
+                |e: &dyn std::fmt::Display| anyhow::anyhow!("invalid scenario {name}: {e}");
             let p = tripsim::trip::plan(sc).map_err(|e| invalid(&e))?;
             tripsim::trip::workload(sc).map_err(|e| invalid(&e))?;
             Some(p)

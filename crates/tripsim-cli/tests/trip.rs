@@ -206,7 +206,11 @@ fn check_refuses_what_trip_would_refuse() {
             "trip.to",
             "stand 155 of 155",
         ),
-        (&["trip.fill_every=1000"][..], "trip.fill_every", "stand 116"),
+        (
+            &["trip.fill_every=1000"][..],
+            "trip.fill_every",
+            "stand 116",
+        ),
         (
             &["trip.connection_time=1e30 s"][..],
             "trip.connection_time",
@@ -242,5 +246,8 @@ fn check_names_the_stands_where_the_rule_fills() {
     stands.push("154".to_string());
     let line = format!("hole filled after stands: {}", stands.join(", "));
     assert!(out.contains(&line), "{out}");
-    assert!(out.contains("trip plan: 155 stands, bit 4500 m -> 155.5 m"), "{out}");
+    assert!(
+        out.contains("trip plan: 155 stands, bit 4500 m -> 155.5 m"),
+        "{out}"
+    );
 }

@@ -732,9 +732,7 @@ fn fill_rule_fills_before_75_psi_on_the_trip_out_example() {
         .iter()
         .filter(|st| st.fill_volume_m3 > 0.0)
         .all(|st| st.fill_reason == Some(FillReason::RuleLoss)
-            && (st.fill_volume_m3
-                - if st.number == 154 { 2.0 } else { 4.0 } * 0.305_869)
-                .abs()
+            && (st.fill_volume_m3 - if st.number == 154 { 2.0 } else { 4.0 } * 0.305_869).abs()
                 < 1e-5));
     let worst = p
         .stands
@@ -745,7 +743,11 @@ fn fill_rule_fills_before_75_psi_on_the_trip_out_example() {
     assert!(worst < 517_107.0);
     let last = p.stands.last().unwrap();
     assert_eq!(last.fill_volume_m3, 0.0);
-    assert!((last.level_drop_m - 13.469).abs() < 2e-3, "{}", last.level_drop_m);
+    assert!(
+        (last.level_drop_m - 13.469).abs() < 2e-3,
+        "{}",
+        last.level_drop_m
+    );
     // Every 5 stands: the fifth stand's loss is past 75 psi.
     let every5 = plan(&scenario(
         &TRIP_OUT.replace("fill_every = \"rule\"", "fill_every = 5"),
@@ -885,10 +887,7 @@ fn a_trace_past_the_memory_bound_is_refused_in_validation() {
 /// 1200 kg/m3, not zeros.
 #[test]
 fn trip_in_rows_before_the_first_stand_carry_the_state_at_rest() {
-    let s = scenario(&base(
-        0.0,
-        &trip_table("in", "1300 m", 1, "0.5 m/s", ""),
-    ));
+    let s = scenario(&base(0.0, &trip_table("in", "1300 m", 1, "0.5 m/s", "")));
     let r = trip(&s);
     let tr = &r.trace;
     let before: Vec<usize> = (0..tr.len()).filter(|&i| tr.t_s[i] < 59.0).collect();

@@ -513,13 +513,29 @@ fn trace_rows_fit(
     };
     let parts = [
         if connection_time_s >= block_s {
-            ("trip.connection_time", connection_time_s, "in the slips (the connection)")
+            (
+                "trip.connection_time",
+                connection_time_s,
+                "in the slips (the connection)",
+            )
         } else {
-            ("trip.empty_block_speed", block_s, "in the slips (the empty block's travel)")
+            (
+                "trip.empty_block_speed",
+                block_s,
+                "in the slips (the empty block's travel)",
+            )
         },
-        ("trip.take_up_time", 2.0 * take_up_time_s, "of take-up and slack-off"),
+        (
+            "trip.take_up_time",
+            2.0 * take_up_time_s,
+            "of take-up and slack-off",
+        ),
         match fastest {
-            Some((key, v)) => (key, stand_length_m / v, "of travel at the highest block speed"),
+            Some((key, v)) => (
+                key,
+                stand_length_m / v,
+                "of travel at the highest block speed",
+            ),
             None => ("trip.speed", 0.0, "of travel"),
         },
     ];
@@ -544,10 +560,11 @@ fn trace_rows_fit(
             ),
         ));
     }
-    let (key, per_stand_s, what) = parts
-        .iter()
-        .copied()
-        .fold(parts[0], |a, b| if b.1 > a.1 { b } else { a });
+    let (key, per_stand_s, what) =
+        parts
+            .iter()
+            .copied()
+            .fold(parts[0], |a, b| if b.1 > a.1 { b } else { a });
     Err(ScenarioError::new(
         key,
         format!(

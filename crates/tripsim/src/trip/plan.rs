@@ -571,11 +571,11 @@ impl HoleFill {
             } else {
                 self.hole_m
             };
-            let (_, od, id) = string
-                .iter()
-                .copied()
-                .find(|p| mid < p.0)
-                .unwrap_or((bit_m, self.pipe_od_m, self.pipe_id_m));
+            let (_, od, id) = string.iter().copied().find(|p| mid < p.0).unwrap_or((
+                bit_m,
+                self.pipe_od_m,
+                self.pipe_id_m,
+            ));
             sections.push((b, free_surface_m2(hole, od, id, self.end)));
             top = b;
         }
