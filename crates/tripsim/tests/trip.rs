@@ -843,6 +843,14 @@ fn the_plan_is_the_stand_sequence_the_run_takes() {
     assert_eq!(s.trip.as_ref().unwrap().stands, 154);
     let p = plan(&s).unwrap();
     assert!(p.stands.last().unwrap().bit_end_m > 150.0);
+    // Running in from 188 m, 154 stands measure exactly the 4500 m hole; the stretch the
+    // string takes on (about 4.4 m) would put the bit below it: refused at stand 154.
+    let deep = TRIP_IN.replace("bit_depth = \"164 m\"", "bit_depth = \"188 m\"");
+    let s = scenario(&deep);
+    assert_eq!(s.trip.as_ref().unwrap().stands, 154);
+    let e = plan(&s).unwrap_err();
+    assert_eq!(e.key, "trip.to", "{e}");
+    assert!(e.reason.contains("stand 154 of 154"), "{e}");
 }
 
 /// A trip whose trace would pass the rows a trip holds in memory is refused while the
