@@ -494,9 +494,9 @@ struct HoleFill {
     /// Volume taken out since the last fill, m3, and the stands since.
     unfilled_m3: f64,
     unfilled_stands: u32,
-    /// Geometry of the free surface: casing inner diameter and shoe, open hole; the string
-    /// from the top down as (length, outer and inner diameter), the drill pipe's length
-    /// left open (it is what is above the BHA), and the pipe's end.
+    /// Geometry of the free surface: casing inner diameter and shoe, open hole; the drill
+    /// pipe's diameters, the BHA's sections from the top down as (length, outer and inner
+    /// diameter), and the string's end.
     casing_id_m: f64,
     shoe_m: f64,
     hole_m: f64,
