@@ -10,8 +10,10 @@ use std::path::Path;
 use tripsim::scenario::trip::MAX_TRACE_ROWS;
 use tripsim::trip::{TripRun, TripTrace};
 
-/// Columns of stands.csv, in order.
-pub const STAND_COLUMNS: [&str; 31] = [
+/// Columns of stands.csv, in order. `*hook_load_N` is the true hook load (the line's
+/// force on the travelling equipment); `*weight_indicator_N` what the driller's weight
+/// indicator shows (the dead line's tension x lines strung, with the sheaves' friction).
+pub const STAND_COLUMNS: [&str; 33] = [
     "stand",
     "bit_start_m",
     "bit_end_m",
@@ -22,6 +24,8 @@ pub const STAND_COLUMNS: [&str; 31] = [
     "cruise_hook_load_N",
     "peak_hook_load_N",
     "min_hook_load_N",
+    "cruise_weight_indicator_N",
+    "peak_weight_indicator_N",
     "rest_s",
     "gel_strength_Pa",
     "breakaway_time_s",
@@ -45,13 +49,15 @@ pub const STAND_COLUMNS: [&str; 31] = [
     "window",
 ];
 
-/// Columns of a trip's trace.csv, in order.
-pub const TRACE_COLUMNS: [&str; 15] = [
+/// Columns of a trip's trace.csv, in order (`hook_load_N` true, `weight_indicator_N` as the
+/// rig's weight indicator reads it).
+pub const TRACE_COLUMNS: [&str; 16] = [
     "t_s",
     "stand",
     "slips",
     "bit_depth_m",
     "hook_load_N",
+    "weight_indicator_N",
     "fast_line_tension_N",
     "dead_line_tension_N",
     "derrick_load_N",
@@ -156,6 +162,8 @@ fn write_stands(path: &Path, run: &TripRun) -> Result<()> {
             opt(r.cruise_hook_load_n),
             number(r.peak_hook_load_n),
             number(r.min_hook_load_n),
+            opt(r.cruise_weight_indicator_n),
+            number(r.peak_weight_indicator_n),
             opt(r.rest_s),
             number(r.gel_strength_pa),
             opt(r.breakaway_time_s),
@@ -194,6 +202,7 @@ fn write_trace(path: &Path, tr: &TripTrace) -> Result<()> {
             u8::from(tr.slips[i]).to_string(),
             number(tr.bit_depth_m[i]),
             number(tr.hook_load_n[i]),
+            number(tr.weight_indicator_n[i]),
             number(tr.fast_line_tension_n[i]),
             number(tr.dead_line_tension_n[i]),
             number(tr.derrick_load_n[i]),
@@ -215,7 +224,7 @@ fn write_trace(path: &Path, tr: &TripTrace) -> Result<()> {
 fn trace_columns(tr: &TripTrace) -> Vec<tripsim::sweep::Column> {
     use tripsim::sweep::{Cell, Column};
     let numbers = |v: &[f64]| v.iter().map(|&x| Cell::Number(x)).collect::<Vec<_>>();
-    let series: [(&str, &str, Vec<Cell>); 15] = [
+    let series: [(&str, &str, Vec<Cell>); 16] = [
         ("t_s", "s", numbers(&tr.t_s)),
         (
             "stand",
@@ -232,6 +241,7 @@ fn trace_columns(tr: &TripTrace) -> Vec<tripsim::sweep::Column> {
         ),
         ("bit_depth_m", "m", numbers(&tr.bit_depth_m)),
         ("hook_load_N", "N", numbers(&tr.hook_load_n)),
+        ("weight_indicator_N", "N", numbers(&tr.weight_indicator_n)),
         ("fast_line_tension_N", "N", numbers(&tr.fast_line_tension_n)),
         ("dead_line_tension_N", "N", numbers(&tr.dead_line_tension_n)),
         ("derrick_load_N", "N", numbers(&tr.derrick_load_n)),
@@ -308,13 +318,22 @@ fn table(name: &str, run: &TripRun, elapsed: std::time::Duration) -> String {
         format!("{:.2} ton-miles", s.textbook_round_trip_ton_miles),
     );
     row(
-        "peak hook load",
+        "peak hook load (true)",
         format!(
             "{} (stand {})",
             kn(s.peak_hook_load.value),
             s.peak_hook_load.stand
         ),
     );
+    if let Some(r) = run.stands.iter().max_by(|a, b| {
+        a.peak_weight_indicator_n
+            .total_cmp(&b.peak_weight_indicator_n)
+    }) {
+        row(
+            "peak weight indicator (dead line x n)",
+            format!("{} (stand {})", kn(r.peak_weight_indicator_n), r.number),
+        );
+    }
     row("peak fast-line tension", kn(s.peak_fast_line_tension_n));
     row(
         "peak max. equivalent derrick load",

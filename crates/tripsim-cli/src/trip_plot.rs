@@ -1,6 +1,6 @@
-//! Figures of a trip (PNG and SVG): hook load over the trip as the rig's sensor reads it,
-//! hook load against bit depth with the static pick-up and slack-off lines (the
-//! "broomstick"), the equivalent mud weight at the bit against bit depth inside the
+//! Figures of a trip (PNG and SVG): the true hook load and the weight indicator's reading
+//! over the trip, hook load against bit depth with the static pick-up and slack-off lines
+//! with the mud's drag at each stand's cruise speed and without it (the "broomstick"), the equivalent mud weight at the bit against bit depth inside the
 //! pore-fracture window, and the trip speed against bit depth with the envelope.
 //!
 //! The axes here are x-y charts whose x may go back and forth (bit depth over a trip), so
@@ -15,7 +15,7 @@ use plotters::style::FontStyle;
 use std::path::Path;
 use tripsim::scenario::trip::TripDirection;
 use tripsim::scenario::Scenario;
-use tripsim::trip::{plan::static_loads, TripRun};
+use tripsim::trip::{plan::static_loads, run::steady_mud_drag_n, TripRun};
 
 const WIDTH: u32 = 1200;
 const HEIGHT: u32 = 700;
@@ -213,32 +213,60 @@ fn series(points: Vec<(f64, f64)>, label: &str, color: RGBColor, style: Style) -
 
 const KN: f64 = 1e-3;
 
-/// Hook load over the whole trip, as the rig's sensor reads it.
+/// The true hook load and the weight indicator's reading over the whole trip.
 fn hook_load_chart(run: &TripRun) -> Chart<'static> {
     let tr = &run.trace;
     let kn = KN;
-    let hook: Vec<(f64, f64)> = tr
-        .t_s
-        .iter()
-        .zip(&tr.hook_load_n)
-        .map(|(&t, &f)| (t / 3600.0, f * kn))
-        .collect();
+    let over_time = |values: &[f64]| -> Vec<(f64, f64)> {
+        tr.t_s
+            .iter()
+            .zip(values)
+            .map(|(&t, &f)| (t / 3600.0, f * kn))
+            .collect()
+    };
     Chart {
         stem: "hook_load",
         title: "Hook load over the trip (in the slips the block alone)",
         x_label: "trip time [h]",
         y_label: "hook load [kN]",
-        series: vec![series(
-            hook,
-            "hook load (line tension x lines strung)",
-            BLUE,
-            Style::Line,
-        )],
+        series: vec![
+            series(
+                over_time(&tr.weight_indicator_n),
+                "weight indicator (dead line x n)",
+                ORANGE,
+                Style::Line,
+            ),
+            series(
+                over_time(&tr.hook_load_n),
+                "hook load (true)",
+                BLUE,
+                Style::Line,
+            ),
+        ],
     }
 }
 
-/// The broomstick: measured hook load against bit depth between `d_lo` and `d_hi`, static
-/// lines for three friction factors.
+/// The cruise speed of the stand whose bit depths are nearest `depth_m`, m/s.
+fn cruise_speed_near(run: &TripRun, depth_m: f64) -> f64 {
+    run.stands
+        .iter()
+        .min_by(|a, b| {
+            let d = |r: &tripsim::trip::StandResult| {
+                let (lo, hi) = (
+                    r.bit_start_m.min(r.bit_end_m),
+                    r.bit_start_m.max(r.bit_end_m),
+                );
+                (lo - depth_m).max(depth_m - hi).max(0.0)
+            };
+            d(a).total_cmp(&d(b))
+        })
+        .map_or(0.0, |r| r.cruise_speed_m_s)
+}
+
+/// The broomstick: the true hook load against bit depth between `d_lo` and `d_hi`, static
+/// pick-up and slack-off lines for three friction factors with the mud's steady drag at
+/// the cruise speed of the stand at each depth ([`steady_mud_drag_n`]), and the
+/// scenario's friction factor without it.
 fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<'static> {
     let tr = &run.trace;
     let kn = KN;
@@ -254,43 +282,84 @@ fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<
                 .map(|f| (0.5 * (r.bit_start_m + r.bit_end_m), f * kn))
         })
         .collect();
+    let indicator: Vec<(f64, f64)> = run
+        .stands
+        .iter()
+        .filter_map(|r| {
+            r.cruise_weight_indicator_n
+                .map(|f| (0.5 * (r.bit_start_m + r.bit_end_m), f * kn))
+        })
+        .collect();
     let depths: Vec<f64> = (0..=50)
         .map(|k| d_lo + (d_hi - d_lo) * k as f64 / 50.0)
         .collect();
     let mu = s.friction.kinetic_coefficient;
     let mut broom = vec![
-        series(moving, "hook load while moving", GREY, Style::Line),
+        series(moving, "hook load (true) while moving", GREY, Style::Line),
         series(
             cruise,
-            "mean hook load at cruise, per stand",
+            "mean hook load (true) at cruise, per stand",
             BLUE,
             Style::Dots,
         ),
+        series(
+            indicator,
+            "weight indicator (dead line x n) at cruise, per stand",
+            ORANGE,
+            Style::Dots,
+        ),
     ];
+    let drag: Vec<f64> = depths
+        .iter()
+        .map(|&d| steady_mud_drag_n(s, d, cruise_speed_near(run, d)))
+        .collect();
     let factors = [(mu - 0.1).max(0.0), mu, mu + 0.1];
     let colors = [GREEN, RED, PURPLE];
     for (f, color) in factors.iter().zip(colors) {
         let pu: Vec<(f64, f64)> = depths
             .iter()
-            .map(|&d| (d, static_loads(s, d, *f).pick_up_n * kn))
+            .zip(&drag)
+            .map(|(&d, &m)| (d, (static_loads(s, d, *f).pick_up_n + m) * kn))
             .collect();
         let so: Vec<(f64, f64)> = depths
             .iter()
-            .map(|&d| (d, static_loads(s, d, *f).slack_off_n * kn))
+            .zip(&drag)
+            .map(|(&d, &m)| (d, (static_loads(s, d, *f).slack_off_n - m) * kn))
             .collect();
         broom.push(series(
             pu,
-            &format!("static pick-up, friction {f:.2}"),
+            &format!("pick-up, friction {f:.2}, mud drag at cruise"),
             color,
             Style::Dashed,
         ));
         broom.push(series(
             so,
-            &format!("static slack-off, friction {f:.2}"),
+            &format!("slack-off, friction {f:.2}, mud drag at cruise"),
             color,
             Style::Line,
         ));
     }
+    let no_drag = |pick_up: bool| -> Vec<(f64, f64)> {
+        depths
+            .iter()
+            .map(|&d| {
+                let l = static_loads(s, d, mu);
+                (d, if pick_up { l.pick_up_n } else { l.slack_off_n } * kn)
+            })
+            .collect()
+    };
+    broom.push(series(
+        no_drag(true),
+        &format!("static pick-up, friction {mu:.2}, no mud drag"),
+        GREY,
+        Style::Dashed,
+    ));
+    broom.push(series(
+        no_drag(false),
+        &format!("static slack-off, friction {mu:.2}, no mud drag"),
+        GREY,
+        Style::Dots,
+    ));
     let hanging: Vec<(f64, f64)> = depths
         .iter()
         .map(|&d| (d, static_loads(s, d, 0.0).hanging_n * kn))
@@ -303,7 +372,7 @@ fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<
     ));
     Chart {
         stem: "broomstick",
-        title: "Hook load against bit depth, static pick-up and slack-off",
+        title: "Hook load (true) against bit depth, pick-up and slack-off lines",
         x_label: "bit depth [m]",
         y_label: "hook load [kN]",
         series: broom,

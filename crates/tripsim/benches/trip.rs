@@ -1,5 +1,5 @@
 //! Speed of a whole trip: 155 stands out of the default 4500 m well
-//! (`examples/trip-out-4500m.toml`), about 6 h of trip time, with the two-mass model and
+//! (`examples/trip-out-4500m.toml`), about 6 h of trip time, with the coarse model and
 //! with the distributed string at 10 m elements.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -10,16 +10,17 @@ use tripsim::trip::run;
 const TRIP_OUT: &str = include_str!("../../../examples/trip-out-4500m.toml");
 
 fn trip(c: &mut Criterion) {
-    let two_mass = Scenario::from_toml_str(TRIP_OUT).expect("trip example");
-    let mut distributed = two_mass.clone();
-    distributed.model = ModelKind::Distributed {
-        mesh: Mesh::ElementLength(10.0),
+    let distributed = Scenario::from_toml_str(TRIP_OUT).expect("trip example");
+    let mut coarse = distributed.clone();
+    coarse.model = ModelKind::Distributed {
+        mesh: Mesh::Elements(1),
         mass: MassModel::Lumped,
         time_step_s: None,
     };
+    coarse.damping.viscous_coefficient_n_s_m = 0.0;
     let mut group = c.benchmark_group("trip");
     group.sample_size(10);
-    for (name, s) in [("two_mass", &two_mass), ("distributed_10m", &distributed)] {
+    for (name, s) in [("coarse", &coarse), ("distributed_10m", &distributed)] {
         let r = run(s, &mut |_, _| {}).expect("trip");
         eprintln!(
             "{name}: {} stands, {:.0} s of trip, {} steps, {:.3e} node steps",

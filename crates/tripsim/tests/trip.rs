@@ -103,8 +103,14 @@ empty_block_speed = "1 m/s"
     )
 }
 
+/// The scenario of `text`; without a `[model]` table, the coarse trip model.
 fn scenario(text: &str) -> Scenario {
-    Scenario::from_toml_str(text).unwrap_or_else(|e| panic!("{e}"))
+    let text = if text.contains("[model]") {
+        text.to_string()
+    } else {
+        format!("{text}\n[model]\nkind = \"coarse\"\n")
+    };
+    Scenario::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn trip(s: &Scenario) -> TripRun {
@@ -449,7 +455,7 @@ fn energy_closes_over_a_whole_trip() {
     }
 }
 
-/// The quasi-static limit (slow trip, no gel) agrees between the two-mass model (one
+/// The quasi-static limit (slow trip, no gel) agrees between the coarse model (one
 /// element) and the distributed string (10 m elements): each stand's cruise hook load to
 /// 0.2 %, the drilling-line work to 0.5 %, the bit's end depth to 5 cm.
 #[test]
@@ -622,7 +628,7 @@ fn bit_travel_per_stand_is_the_stand_as_it_hangs() {
                 eprintln!(
                     "{direction} {} stand {}: travel - hanging {:.2e} m, bit - expected {:.2e} m",
                     if model.is_empty() {
-                        "two-mass"
+                        "coarse"
                     } else {
                         "distributed"
                     },

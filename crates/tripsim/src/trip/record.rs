@@ -1,8 +1,10 @@
 //! What a trip keeps: per-stand extremes at every step, the trace at the trip's output
 //! rate, the drilling line's work.
 
-use crate::drawworks::{dead_line_tension_n, max_equivalent_derrick_load_n};
-use crate::hoisting::{derrick_load, fast_line_tension};
+use crate::drawworks::{
+    dead_line_tension_n, max_equivalent_derrick_load_n, weight_indicator_n, LineMotion,
+};
+use crate::hoisting::{derrick_load, fast_line_tension, Hoist};
 use crate::sim::{Extreme, Instant, Recorder, Simulator};
 use crate::GRAVITY_M_S2;
 use serde::Serialize;
@@ -16,9 +18,13 @@ pub struct TripTrace {
     /// The slips hold the string.
     pub slips: Vec<bool>,
     pub bit_depth_m: Vec<f64>,
-    /// The hook load as the rig's sensor reads it (the line's tension times the lines
-    /// strung): in the slips the block alone.
+    /// The true hook load: the line's force on the travelling equipment (the line's
+    /// tension times the lines strung, no sheave friction); in the slips the block alone.
     pub hook_load_n: Vec<f64>,
+    /// The weight indicator: the dead-line anchor's load cell as n T_dead, with the sheave
+    /// friction of the line's motion ([`weight_indicator_n`]): low while the drum reels in,
+    /// high while it pays out, the true hook load with the drum still.
+    pub weight_indicator_n: Vec<f64>,
     pub fast_line_tension_n: Vec<f64>,
     pub dead_line_tension_n: Vec<f64>,
     pub derrick_load_n: Vec<f64>,
@@ -51,6 +57,9 @@ impl TripTrace {
 pub struct StandExtremes {
     pub peak_hook_load: Extreme,
     pub min_hook_load: Extreme,
+    /// Largest and least weight-indicator reading.
+    pub peak_weight_indicator: Extreme,
+    pub min_weight_indicator: Extreme,
     /// Largest pressure reduction and increase at the bit (positive numbers).
     pub max_swab: Extreme,
     pub max_surge: Extreme,
@@ -71,6 +80,8 @@ impl Default for StandExtremes {
         Self {
             peak_hook_load: Extreme::new(f64::NEG_INFINITY),
             min_hook_load: Extreme::new(f64::INFINITY),
+            peak_weight_indicator: Extreme::new(f64::NEG_INFINITY),
+            min_weight_indicator: Extreme::new(f64::INFINITY),
             max_swab: Extreme::new(0.0),
             max_surge: Extreme::new(0.0),
             min_bottom_hole_pressure: Extreme::new(f64::INFINITY),
@@ -110,6 +121,8 @@ pub struct TripRecorder {
     pub breakaway_after_s: f64,
     pub lines_strung: u32,
     pub block_efficiency: f64,
+    /// Efficiency of one sheave, for the weight indicator's reading (1: frictionless).
+    pub sheave_efficiency: f64,
     /// Pore + margin and fracture - margin as equivalent mud weights, where given.
     pub lower_emw: Option<f64>,
     pub upper_emw: Option<f64>,
@@ -123,6 +136,7 @@ pub struct TripRecorder {
     pub breakaway_hook_load_n: Option<f64>,
     cruise_sum: f64,
     cruise_time: f64,
+    cruise_indicator_sum: f64,
     /// Drilling-line work of the loaded and the empty block, J.
     pub line_work_j: f64,
     pub trace: TripTrace,
@@ -134,6 +148,7 @@ pub struct TripRecorder {
 struct Row {
     bit_depth_m: f64,
     hook_load_n: f64,
+    weight_indicator_n: f64,
     top_speed_m_s: f64,
     bit_speed_m_s: f64,
     pressure_change_pa: f64,
@@ -169,6 +184,7 @@ impl TripRecorder {
             breakaway_after_s: f64::INFINITY,
             lines_strung,
             block_efficiency,
+            sheave_efficiency: 1.0,
             lower_emw,
             upper_emw,
             cos_inclination,
@@ -179,6 +195,7 @@ impl TripRecorder {
             breakaway_hook_load_n: None,
             cruise_sum: 0.0,
             cruise_time: 0.0,
+            cruise_indicator_sum: 0.0,
             line_work_j: 0.0,
             trace: TripTrace::default(),
             last_row: Row::default(),
@@ -193,6 +210,7 @@ impl TripRecorder {
         self.breakaway_hook_load_n = None;
         self.cruise_sum = 0.0;
         self.cruise_time = 0.0;
+        self.cruise_indicator_sum = 0.0;
         self.cruise_from_s = f64::INFINITY;
         self.cruise_to_s = f64::NEG_INFINITY;
         self.breakaway_after_s = f64::INFINITY;
@@ -201,6 +219,11 @@ impl TripRecorder {
     /// Mean hook load over the cruise (None if the cruise had no instant).
     pub fn cruise_hook_load_n(&self) -> Option<f64> {
         (self.cruise_time > 0.0).then(|| self.cruise_sum / self.cruise_time)
+    }
+
+    /// Mean weight-indicator reading over the cruise (None if the cruise had no instant).
+    pub fn cruise_weight_indicator_n(&self) -> Option<f64> {
+        (self.cruise_time > 0.0).then(|| self.cruise_indicator_sum / self.cruise_time)
     }
 
     /// Current fall of the level for a bit travel (up positive) since the stand's start.
@@ -227,6 +250,8 @@ impl TripRecorder {
     pub fn set_resting_row(&mut self, hook_load_n: f64, level_drop_m: f64, tvd_m: f64) {
         let r = &mut self.last_row;
         r.hook_load_n = hook_load_n;
+        // The drum still: the indicator reads the hook load.
+        r.weight_indicator_n = hook_load_n;
         r.bhp_pa -= (level_drop_m - r.level_drop_m) * self.level_pa_per_m;
         r.level_drop_m = level_drop_m;
         if tvd_m > 0.0 {
@@ -249,6 +274,7 @@ impl TripRecorder {
         tr.slips.push(self.slips);
         tr.bit_depth_m.push(row.bit_depth_m);
         tr.hook_load_n.push(w);
+        tr.weight_indicator_n.push(row.weight_indicator_n);
         tr.fast_line_tension_n.push(fast_line_tension(w, e, n));
         tr.dead_line_tension_n.push(dead_line_tension_n(w, n));
         tr.derrick_load_n.push(derrick_load(w, e, n));
@@ -269,6 +295,17 @@ impl Recorder for TripRecorder {
         let t = self.offset_s + i.t_s;
         let m = sim.model();
         let hook = i.hook_load_n + self.extra_hook_load_n;
+        // The line runs over the sheaves as the drum reels it in or pays it out.
+        let drum_speed = match &m.hoist {
+            Hoist::Line { profile, .. } => profile.command(i.t_s).1,
+            Hoist::Force(_) => 0.0,
+        };
+        let indicator = weight_indicator_n(
+            hook,
+            self.sheave_efficiency,
+            self.lines_strung,
+            LineMotion::of_drum_speed(drum_speed),
+        );
         let dt = sim.time_step_s();
         // Drilling-line work: hook load times the block's travel over the step.
         self.line_work_j += (hook * i.vx_m_s).abs() * dt;
@@ -281,6 +318,8 @@ impl Recorder for TripRecorder {
         let x = &mut self.extremes;
         x.peak_hook_load.max(hook, t);
         x.min_hook_load.min(hook, t);
+        x.peak_weight_indicator.max(indicator, t);
+        x.min_weight_indicator.min(indicator, t);
         x.max_swab.max(-dp, t);
         x.max_surge.max(dp, t);
         x.min_bottom_hole_pressure.min(bhp, t);
@@ -301,11 +340,13 @@ impl Recorder for TripRecorder {
         }
         if i.t_s >= self.cruise_from_s && i.t_s < self.cruise_to_s {
             self.cruise_sum += hook * dt;
+            self.cruise_indicator_sum += indicator * dt;
             self.cruise_time += dt;
         }
         self.last_row = Row {
             bit_depth_m: bit_depth,
             hook_load_n: hook,
+            weight_indicator_n: indicator,
             top_speed_m_s: i.vx_m_s,
             bit_speed_m_s: i.vy_m_s,
             pressure_change_pa: dp,

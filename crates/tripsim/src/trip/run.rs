@@ -47,6 +47,7 @@ use crate::model::{builder, StringModel};
 use crate::scenario::trip::{Trip, TripDirection};
 use crate::scenario::{ModelKind, Scenario, ScenarioError};
 use crate::sim::{CarriedState, SimError, Simulator};
+use crate::swab::SwabModel;
 use crate::GRAVITY_M_S2;
 use serde::Serialize;
 
@@ -55,16 +56,16 @@ pub const STOPPED_M_S: f64 = 1e-3;
 /// Longest wait for the top to stop after the command has, s (the bounce of the string
 /// on the line decays in a few seconds).
 pub const MAX_STOP_WAIT_S: f64 = 15.0;
-/// Step of the two-mass model (one element): the stable step of its two lumped masses is
-/// far longer than the bounce of the block on the line resolves well, so the step is
-/// capped at this, s (the bounce at about 10 rad/s is then resolved with over 100 steps
-/// per period).
-pub const TWO_MASS_TIME_STEP_S: f64 = 5e-3;
+/// Step of the coarse model (one element per annular section): the stable step of its few
+/// lumped masses is far longer than the bounce of the block on the line resolves well, so
+/// the step is capped at this, s (the bounce at about 10 rad/s is then resolved with over
+/// 100 steps per period).
+pub const COARSE_TIME_STEP_S: f64 = 5e-3;
 /// Fraction of the stable step used by the distributed string (as a single run).
 pub const COURANT_FRACTION: f64 = crate::sim::run::COURANT_FRACTION;
 /// Wall time per node and step of a trip and per step (the instant, the recorder), release
 /// build, s: measured on the trip-out example, 9.2e8 node steps over 3.8e6 steps in 16.9 s
-/// with 10 m elements, 1.56e6 steps of 2-4 nodes in 0.37 s with the two-mass model
+/// with 10 m elements, 1.56e6 steps of 2-4 nodes in 0.37 s with the coarse model
 /// (2-core x86-64 virtual machine, quiet).
 pub const SECONDS_PER_NODE_STEP: f64 = 1.8e-8;
 pub const SECONDS_PER_STEP: f64 = 2.2e-7;
@@ -104,30 +105,48 @@ pub enum TripError {
 /// How the string is modelled in a trip.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct TripModel {
-    /// "two-mass" (one element of the explicit string) or "distributed".
+    /// "coarse" (the explicit string on one element per annular section, `model.kind =
+    /// "coarse"`) or "distributed" (the finite-element string of `[model]`).
     pub kind: &'static str,
     pub mesh: Mesh,
     /// A fixed step, or None for the model's own rule.
     pub time_step_s: Option<f64>,
 }
 
+/// The mesh of the coarse model: the builder's fewest elements, one per annular section.
+pub const COARSE_MESH: Mesh = Mesh::Elements(1);
+
 impl TripModel {
-    /// The model a scenario names: the two-mass model is the string of one element
-    /// (lumped mass) on the same simulator.
-    pub fn of(s: &Scenario) -> Self {
+    /// The model a scenario names. A trip runs on the explicit string simulator: the
+    /// coarse mesh (`model.kind = "coarse"`) or the distributed string. The paper's
+    /// two-mass model (event-driven, one pull: `tripsim run`) is refused, naming
+    /// `model.kind`.
+    ///
+    /// # Errors
+    ///
+    /// `model.kind = "two-mass"`, given or by default (no `[model]` table).
+    pub fn of(s: &Scenario) -> Result<Self, ScenarioError> {
         match &s.model {
-            ModelKind::TwoMass => Self {
-                kind: "two-mass",
-                mesh: Mesh::Elements(1),
-                time_step_s: None,
-            },
+            ModelKind::TwoMass => Err(ScenarioError::new(
+                "model.kind",
+                "a trip does not run \"two-mass\" (the paper's event-driven model of one pull, \
+                 `tripsim run`'s default when the file has no [model] table): give [model] \
+                 kind = \"distributed\" (the finite-element string, 10 m elements by default: \
+                 hook loads and pressure peaks) or kind = \"coarse\" (the same simulator on one \
+                 element per annular section, fast: hook loads, line work and bit depth, \
+                 not pressure peaks)",
+            )),
             ModelKind::Distributed {
                 mesh, time_step_s, ..
-            } => Self {
-                kind: "distributed",
+            } => Ok(Self {
+                kind: if *mesh == COARSE_MESH {
+                    "coarse"
+                } else {
+                    "distributed"
+                },
                 mesh: *mesh,
                 time_step_s: *time_step_s,
-            },
+            }),
         }
     }
 
@@ -135,7 +154,7 @@ impl TripModel {
         let stable = model.stable_time_step_s();
         match (self.time_step_s, self.mesh) {
             (Some(dt), _) => dt,
-            (None, Mesh::Elements(1)) => (COURANT_FRACTION * stable).min(TWO_MASS_TIME_STEP_S),
+            (None, Mesh::Elements(1)) => (COURANT_FRACTION * stable).min(COARSE_TIME_STEP_S),
             (None, _) => COURANT_FRACTION * stable,
         }
     }
@@ -155,9 +174,13 @@ pub struct StandResult {
     /// The plan's static loads of the moving string.
     pub static_pick_up_n: f64,
     pub static_slack_off_n: f64,
-    /// Mean hook load over the cruise.
+    /// Mean true hook load over the cruise.
     pub cruise_hook_load_n: Option<f64>,
     pub peak_hook_load_n: f64,
+    /// The weight indicator's reading (dead line x n, with the sheaves' friction by the
+    /// line's motion): mean over the cruise and peak.
+    pub cruise_weight_indicator_n: Option<f64>,
+    pub peak_weight_indicator_n: f64,
     pub peak_hook_load_time_s: f64,
     pub min_hook_load_n: f64,
     /// Rest of the string in the slips before this stand (None for the first: the gel at
@@ -321,7 +344,7 @@ fn motion_time_s(p: &StandPlan, s: &Scenario) -> f64 {
 /// per stand.
 pub fn workload(s: &Scenario) -> Result<TripWorkload, TripError> {
     let p = plan(s)?;
-    let tm = TripModel::of(s);
+    let tm = TripModel::of(s)?;
     let first = p.stands.first().map(|st| st.moving_string_m).unwrap_or(0.0);
     let model = build(s, tm.mesh, first, s.mud.gel_strength_pa, 1)?;
     let dt = tm.step_for(&model);
@@ -334,13 +357,13 @@ pub fn workload(s: &Scenario) -> Result<TripWorkload, TripError> {
         node_steps += n * t / dt;
         time += t + st.connection_s;
     }
-    let (key, value) = match (&s.model, tm.mesh) {
-        (ModelKind::Distributed { .. }, Mesh::ElementLength(h)) => (
+    let (key, value) = match tm.mesh {
+        Mesh::Elements(1) => ("trip.stands", p.stands.len().to_string()),
+        Mesh::ElementLength(h) => (
             "model.element_length",
             crate::units::format_si(h, crate::units::Dimension::Length),
         ),
-        (ModelKind::Distributed { .. }, Mesh::Elements(n)) => ("model.elements", n.to_string()),
-        (ModelKind::TwoMass, _) => ("trip.stands", p.stands.len().to_string()),
+        Mesh::Elements(n) => ("model.elements", n.to_string()),
     };
     Ok(TripWorkload {
         node_steps,
@@ -367,6 +390,20 @@ fn hanging_stand_m(s: &Scenario, model: &StringModel, stand_m: f64, joins: bool)
     let half = 0.5 * w * stand_m;
     let f = model.pipe_top_static_force_n + if joins { half } else { -half };
     stand_m * (1.0 + f / ea)
+}
+
+/// The mud's steady drag on the string with the bit at `bit_depth_m`, the string moving at
+/// `speed_m_s` (either way), N: the resistance of the steady swab/surge model the string's
+/// dynamics use ([`SwabModel::for_dynamics`], [`SwabModel::resisting_force_n`]: each annular
+/// section's pressure drop on pi D_p D_h / 4, its yield share included), which the
+/// string's mud forces sum to in a steady rigid motion. It adds to the pick-up load and
+/// takes from the slack-off load.
+pub fn steady_mud_drag_n(s: &Scenario, bit_depth_m: f64, speed_m_s: f64) -> f64 {
+    let mut well = s.well.clone();
+    well.depth_m = bit_depth_m;
+    let annulus = crate::geometry::annular_sections(&well, &s.string);
+    SwabModel::for_dynamics(&annulus, &s.mud.swab_settings(s.string.end))
+        .resisting_force_n(speed_m_s.abs())
 }
 
 /// The model of the string with the bit at `bit_depth_m` and the gel `gel_pa`.
@@ -780,7 +817,7 @@ impl<'a> Driver<'a> {
     /// The string at rest in the slips at the trip's start, the line carrying the block.
     fn start(s: &'a Scenario, p: &TripPlan) -> Result<Self, TripError> {
         let trip = p.trip.clone();
-        let tm = TripModel::of(s);
+        let tm = TripModel::of(s)?;
         let g = GRAVITY_M_S2;
         let ls = trip.stand_length_m;
         let e = block_efficiency(s.rig.line.sheave_efficiency, s.rig.line.lines_strung);
@@ -792,7 +829,7 @@ impl<'a> Driver<'a> {
             .fracture_pressure_emw_kg_m3
             .map(|f| f - well.trip_margin_kg_m3);
         let cos_i = well.inclination_rad.cos();
-        let rec = TripRecorder::new(
+        let mut rec = TripRecorder::new(
             trip.output_interval_s,
             s.rig.line.lines_strung,
             e,
@@ -802,6 +839,7 @@ impl<'a> Driver<'a> {
             s.mud.density_kg_m3 * g * cos_i,
             ls,
         );
+        rec.sheave_efficiency = s.rig.line.sheave_efficiency;
         let model = build(s, tm.mesh, trip.from_m, s.mud.gel_strength_pa, 1)?;
         let dt = tm.step_for(&model);
         let mut sim = Simulator::new(model, dt).map_err(|source| TripError::Simulation {
@@ -1081,6 +1119,8 @@ impl<'a> Driver<'a> {
             static_slack_off_n: sp.loads.slack_off_n,
             cruise_hook_load_n: self.rec.cruise_hook_load_n(),
             peak_hook_load_n: x.peak_hook_load.value,
+            cruise_weight_indicator_n: self.rec.cruise_weight_indicator_n(),
+            peak_weight_indicator_n: x.peak_weight_indicator.value,
             peak_hook_load_time_s: x.peak_hook_load.t_s,
             min_hook_load_n: x.min_hook_load.value,
             rest_s: st.rest_s,

@@ -1,13 +1,22 @@
-//! The optional `[model]` table: two-mass or distributed string, mesh, mass, time step.
+//! The optional `[model]` table: two-mass, coarse or distributed string, mesh, mass, time
+//! step.
 
 use super::values::*;
 use crate::scenario::*;
 use crate::units::Dimension;
 
-/// The optional `[model]` table, for a string `string_length_m` long.
+/// The optional `[model]` table, for a string `string_length_m` long with the raw
+/// `[damping]` table `damping` (if given).
+///
+/// `kind = "coarse"` is the explicit string simulator on the builder's fewest elements,
+/// one per annular section, lumped mass ([`ModelKind::Distributed`] with
+/// `Mesh::Elements(1)`): what a trip ran as "two-mass" before. It takes no mesh, mass or
+/// step keys, and it has no lumped dashpot between platform and BHA, so a non-zero
+/// `damping.viscous_coefficient` (which it would ignore) is refused.
 pub(super) fn validate_model(
     m: Option<&crate::scenario::raw::RawModel>,
     string_length_m: f64,
+    damping: Option<&crate::scenario::raw::RawDamping>,
 ) -> Result<ModelKind, ScenarioError> {
     use crate::distributed::{MassModel, Mesh};
     let Some(m) = m else {
@@ -28,6 +37,37 @@ pub(super) fn validate_model(
                 ));
             }
             Ok(ModelKind::TwoMass)
+        }
+        "coarse" => {
+            if let Some((key, _)) = distributed_only.iter().find(|(_, given)| *given) {
+                return Err(ScenarioError::new(
+                    *key,
+                    "used only with model.kind = \"distributed\" (the coarse model's mesh is one \
+                     element per annular section, its mass lumped, its step its own)",
+                ));
+            }
+            if let Some(d) = damping {
+                let key = "damping.viscous_coefficient";
+                let c = si(key, &d.viscous_coefficient, Dimension::DampingCoefficient)?;
+                if c.si != 0.0 {
+                    return Err(ScenarioError::new(
+                        key,
+                        format!(
+                            "model.kind = \"coarse\" has no lumped dashpot between platform and \
+                             BHA (the two-mass model's c) and would ignore it, got {}: set \
+                             it to \"0 N s/m\" (the string's damping is damping.loss_factor and \
+                             damping.kelvin_voigt_time), or use model.kind = \"two-mass\" for \
+                             `tripsim run`",
+                            c.shown()
+                        ),
+                    ));
+                }
+            }
+            Ok(ModelKind::Distributed {
+                mesh: Mesh::Elements(1),
+                mass: MassModel::Lumped,
+                time_step_s: None,
+            })
         }
         "distributed" => {
             let mesh = match (m.elements, &m.element_length) {
@@ -103,7 +143,9 @@ pub(super) fn validate_model(
         }
         other => Err(ScenarioError::new(
             "model.kind",
-            format!("unknown model \"{other}\"; expected \"two-mass\" or \"distributed\""),
+            format!(
+                "unknown model \"{other}\"; expected \"two-mass\", \"coarse\" or \"distributed\""
+            ),
         )),
     }
 }
