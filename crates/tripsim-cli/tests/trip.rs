@@ -59,6 +59,8 @@ fn trip_out_writes_stands_trace_summary_and_figures() {
         "time_in_slips_s",
         "static_pick_up_N",
         "peak_hook_load_N",
+        "cruise_weight_indicator_N",
+        "peak_weight_indicator_N",
         "breakaway_time_s",
         "peak_fast_line_tension_N",
         "max_swab_Pa",
@@ -76,6 +78,7 @@ fn trip_out_writes_stands_trace_summary_and_figures() {
     let (th, trace) = csv_rows(&out.join("trace.csv"));
     let col = |name: &str| th.iter().position(|h| h == name).unwrap();
     let (slips, hook) = (col("slips"), col("hook_load_N"));
+    let indicator = col("weight_indicator_N");
     let block_weight = 30_000.0 * 9.80665;
     let resting: Vec<f64> = trace
         .iter()
@@ -85,6 +88,21 @@ fn trip_out_writes_stands_trace_summary_and_figures() {
     assert!(resting
         .iter()
         .any(|&f: &f64| (f - block_weight).abs() < 1e-6 * block_weight));
+    // Pulling out at cruise the weight indicator reads the true hook load times
+    // e^n / E = 0.832749 (10 lines, sheave efficiency 0.9615; drawworks.rs).
+    let ratio: f64 = {
+        let r = rows
+            .iter()
+            .map(|r| {
+                let c = |n: &str| r[header.iter().position(|h| h == n).unwrap()].parse::<f64>();
+                c("cruise_weight_indicator_N").unwrap() / c("cruise_hook_load_N").unwrap()
+            })
+            .next()
+            .unwrap();
+        r
+    };
+    assert!((ratio - 0.832_749).abs() < 1e-6, "{ratio}");
+    assert!(trace.iter().all(|r| r[indicator].parse::<f64>().is_ok()));
     let summary: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["summary"]["stands"], 3);
@@ -159,12 +177,51 @@ fn impossible_trips_are_refused() {
     refused(d, &["trip", "paper.toml"], "[trip]");
 }
 
+/// The paper's two-mass model is refused on a trip, naming model.kind, nothing written;
+/// "coarse" runs (with no lumped dashpot) and the summary names it.
+#[test]
+fn two_mass_is_refused_on_a_trip_and_coarse_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("out.toml"), TRIP_OUT).unwrap();
+    refused(
+        d,
+        &["trip", "out.toml", "--set", "model.kind=two-mass"],
+        "model.kind",
+    );
+    refused(
+        d,
+        &["trip", "out.toml", "--set", "model.kind=coarse"],
+        "damping.viscous_coefficient",
+    );
+    let stdout = ok(
+        d,
+        &[
+            "trip",
+            "out.toml",
+            "--set",
+            "model.kind=coarse",
+            "--set",
+            "damping.viscous_coefficient=0 N s/m",
+            "--set",
+            "trip.to=4472 m",
+            "--out",
+            "out-trip",
+        ],
+    );
+    assert!(stdout.contains("(coarse model)"), "{stdout}");
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("out-trip/summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["summary"]["model"]["kind"], "coarse");
+}
+
 /// A trip whose estimated work is hours long is refused unless --allow-long.
 #[test]
 fn long_trips_need_allow_long() {
     let dir = tempfile::tempdir().unwrap();
     let text = TRIP_OUT.replace(
-        "kind = \"two-mass\"",
+        "kind = \"distributed\"",
         "kind = \"distributed\"\nelement_length = \"0.5 m\"",
     );
     std::fs::write(dir.path().join("fine.toml"), text).unwrap();
