@@ -139,6 +139,11 @@ fn two_mass_rows(s: &mut String, sc: &ScenarioFile, d: &ModelReport) {
     let _ = writeln!(s, "dynamics");
     let model = match &sc.model {
         tripsim::scenario::ModelKind::TwoMass => "two-mass (the paper's model)".to_string(),
+        tripsim::scenario::ModelKind::Distributed { mesh, .. }
+            if *mesh == tripsim::trip::run::COARSE_MESH =>
+        {
+            "coarse (one element per annular section, lumped mass)".to_string()
+        }
         tripsim::scenario::ModelKind::Distributed {
             mesh,
             mass,

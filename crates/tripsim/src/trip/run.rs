@@ -69,9 +69,11 @@ pub const COURANT_FRACTION: f64 = crate::sim::run::COURANT_FRACTION;
 /// (2-core x86-64 virtual machine, quiet).
 pub const SECONDS_PER_NODE_STEP: f64 = 1.8e-8;
 pub const SECONDS_PER_STEP: f64 = 2.2e-7;
-/// Bytes of trace.csv and of memory per trace row (15 columns).
+/// Bytes of trace.csv and of memory per trace row (16 columns: 198 bytes a row on the
+/// trip-out example with 15 columns, 12 more for the weight indicator's; memory 8 more for
+/// its f64).
 pub const TRACE_BYTES_PER_ROW: f64 = 250.0;
-pub const MEMORY_BYTES_PER_ROW: f64 = 130.0;
+pub const MEMORY_BYTES_PER_ROW: f64 = 138.0;
 /// Interval between checks for a string at rest during a connection, s.
 const REST_CHECK_S: f64 = 0.5;
 
