@@ -37,8 +37,9 @@ const DEFAULT_NAME: &str = "examples/paper-4500m.toml (built in)";
                   swab and surge pressure."
 )]
 struct Cli {
-    /// Start work estimated past the bounds (10 min, 2 GB of output, 4 GB of memory) of
-    /// `run` and `envelope` instead of refusing it.
+    /// Start work estimated past the time bound (10 min) or the output bound (2 GB) of
+    /// `run`, `trip`, `sweep` and `envelope` instead of refusing it; the memory bound
+    /// (4 GB) is never lifted.
     #[arg(long, global = true)]
     allow_long: bool,
     #[command(subcommand)]
@@ -350,8 +351,12 @@ fn check(input: &Input, json: bool) -> Result<()> {
     Ok(())
 }
 
-/// Refuse work estimated past the bounds unless `--allow-long`.
+/// Refuse work estimated past the bounds unless `--allow-long`, which lifts the time and
+/// output bounds but never the memory bound (past it the process would abort allocating).
 pub(crate) fn bounded(work: tripsim::workload::Workload, allow_long: bool) -> Result<()> {
+    if let Some(why) = work.memory_excess() {
+        anyhow::bail!("{why}; --allow-long lifts the time bound, never the memory bound");
+    }
     match work.excess() {
         Some(why) if !allow_long => {
             anyhow::bail!("{why}; pass --allow-long to run it anyway")

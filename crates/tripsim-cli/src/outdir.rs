@@ -11,6 +11,15 @@
 //!   previous output are removed by name, never by a recursive delete.
 //! - SIGINT and SIGTERM while a folder is being written remove the temporary folder before
 //!   the process exits with status 130 ([`install_signal_cleanup`]).
+//! - A temporary folder left by a process that could not clean up (SIGKILL, a power cut)
+//!   is removed by the next command writing into the same parent folder, and only when
+//!   tripsim can prove it is its own and stale ([`remove_stale`]): its name carries the
+//!   writer's process id and start time (`.tripsim-out-<pid>-<start>-<random>`), it holds
+//!   the manifest tripsim writes into it at its creation, naming the same process, and
+//!   that process is gone (no `/proc/<pid>`, or a `/proc/<pid>` started at another time:
+//!   the id was reused). The process's identity is exact where an age rule would guess:
+//!   a run with `--allow-long` may write for hours.
+//! - `--out` is normalised before the checks: `sub/.` and `sub/./` are `sub`.
 
 use anyhow::{bail, Context, Result};
 use std::io::Write;
@@ -54,7 +63,7 @@ impl Target {
             }
         }
         let target = Self {
-            path: path.to_path_buf(),
+            path: normalised(path),
             protected,
         };
         target.check()?;
@@ -102,6 +111,20 @@ impl Target {
             foreign_entry(out)?;
         }
         Ok(())
+    }
+}
+
+/// `path` without its `.` components (`sub/.` is `sub`, `./a/./b` is `a/b`), so that the
+/// folder checked is the folder renamed; `.` stays `.` (refused by the checks).
+fn normalised(path: &Path) -> PathBuf {
+    let kept: PathBuf = path
+        .components()
+        .filter(|c| !matches!(c, Component::CurDir))
+        .collect();
+    if kept.as_os_str().is_empty() {
+        path.to_path_buf()
+    } else {
+        kept
     }
 }
 
@@ -162,11 +185,12 @@ fn read_manifest(dir: &Path) -> Result<Option<Vec<String>>> {
 /// List the files of a freshly written folder in its manifest.
 fn write_manifest(dir: &Path) -> Result<()> {
     let mut text = format!(
-        "# Written by tripsim {}. A later tripsim command with --out on this folder replaces\n\
+        "{MANIFEST_HEADER} {}. A later tripsim command with --out on this folder replaces\n\
          # the files listed here, and refuses to replace the folder if it holds anything else.\n",
         env!("CARGO_PKG_VERSION")
     );
-    for name in names_in(dir)? {
+    // The folder's own manifest (written at its creation) is not one of its files.
+    for name in names_in(dir)?.into_iter().filter(|n| n != MANIFEST) {
         text.push_str(&name);
         text.push('\n');
     }
@@ -223,6 +247,150 @@ fn canonical(path: &Path) -> std::io::Result<PathBuf> {
     Ok(absolute)
 }
 
+/// The first line of every manifest.
+const MANIFEST_HEADER: &str = "# Written by tripsim";
+
+/// This process as the name and manifest of its temporary folders record it: the process
+/// id and its start time in clock ticks since boot (field 22 of `/proc/<pid>/stat`), which
+/// tells a reused id apart. `None` where there is no `/proc` (then no folder is ever
+/// proven stale).
+fn process_identity(pid: u32) -> Option<u64> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // "pid (comm) state ppid ...": comm may hold spaces and parentheses; the fields after
+    // the last ')' start at field 3, so the start time (field 22) is the 20th of them.
+    let rest = &stat[stat.rfind(')')? + 1..];
+    rest.split_whitespace().nth(19)?.parse().ok()
+}
+
+/// The prefix of this process's temporary folders: `.tripsim-out-<pid>-<start>-`.
+fn staging_prefix() -> String {
+    let pid = std::process::id();
+    let start = process_identity(pid).unwrap_or(0);
+    format!("{STAGING_PREFIX}{pid}-{start}-")
+}
+
+/// The manifest line naming the process that wrote a folder.
+fn writer_line(pid: u32, start: u64) -> String {
+    format!("# writer pid {pid} start {start}")
+}
+
+/// This process's [`writer_line`].
+fn this_writer() -> String {
+    let pid = std::process::id();
+    writer_line(pid, process_identity(pid).unwrap_or(0))
+}
+
+/// The manifest written into a temporary folder when it is created, naming its writer:
+/// it proves the folder tripsim's own until the final manifest (the same in every run)
+/// replaces it just before the folder takes the target's place.
+fn write_staging_manifest(dir: &Path, what: &str) -> Result<()> {
+    let text = format!(
+        "{MANIFEST_HEADER} {}: the {what} while it is written.\n{}\n",
+        env!("CARGO_PKG_VERSION"),
+        this_writer()
+    );
+    let path = dir.join(MANIFEST);
+    std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// The writer `(pid, start)` a temporary folder's name records, if it has tripsim's form.
+fn staging_writer(name: &str) -> Option<(u32, u64)> {
+    let mut parts = name.strip_prefix(STAGING_PREFIX)?.splitn(3, '-');
+    let pid = parts.next()?.parse().ok()?;
+    let start = parts.next()?.parse().ok()?;
+    parts.next()?;
+    Some((pid, start))
+}
+
+/// A stale temporary folder that holds the previous output moved aside: its writer was
+/// stopped while replacing the target, and the target may be missing, so it is kept.
+const HOLDS_PREVIOUS: &str = "it holds the previous output of an interrupted replacement";
+
+/// Why the temporary folder `dir` (named `name`) is not provably tripsim's own and stale;
+/// `None` when it is: its name and its manifest name the same writer, that process is
+/// gone, and it holds only the manifest and plain files. One holding the previous output
+/// moved aside (`old`) is kept ([`HOLDS_PREVIOUS`]).
+fn not_stale(dir: &Path, name: &str) -> Option<&'static str> {
+    let Some((pid, start)) = staging_writer(name) else {
+        return Some("its name is not tripsim's");
+    };
+    if start == 0 {
+        return Some("its writer is unknown");
+    }
+    if dir.is_symlink() || !dir.is_dir() {
+        return Some("it is not a folder");
+    }
+    let Ok(text) = std::fs::read_to_string(dir.join(MANIFEST)) else {
+        return Some("it has no manifest");
+    };
+    let marker = writer_line(pid, start);
+    if !text.starts_with(MANIFEST_HEADER) || !text.lines().any(|l| l == marker) {
+        return Some("its manifest does not name its writer");
+    }
+    if process_identity(pid) == Some(start) {
+        return Some("its writer is running");
+    }
+    let Ok(entries) = names_in(dir) else {
+        return Some("it cannot be read");
+    };
+    for entry in entries {
+        let path = dir.join(&entry);
+        if entry == "old" && path.is_dir() {
+            return Some(HOLDS_PREVIOUS);
+        }
+        if !path.is_file() || path.is_symlink() {
+            return Some("it holds a folder or link tripsim did not write");
+        }
+    }
+    None
+}
+
+/// Remove the temporary folders in `parent` that a tripsim process which could not clean
+/// up left behind (see the module's notes); anything not provably tripsim's own and stale
+/// is left alone. Says on standard error what it removed.
+pub fn remove_stale(parent: &Path) {
+    let Ok(names) = names_in(parent) else {
+        return;
+    };
+    for name in names.iter().filter(|n| n.starts_with(STAGING_PREFIX)) {
+        let dir = parent.join(name);
+        match not_stale(&dir, name) {
+            None => {}
+            Some(HOLDS_PREVIOUS) => {
+                let _ = writeln!(
+                    std::io::stderr(),
+                    "warning: {} was left by a tripsim stopped while replacing its output; the previous output is kept in it (old)",
+                    dir.display()
+                );
+                continue;
+            }
+            Some(_) => continue,
+        }
+        let removed = (|| -> std::io::Result<()> {
+            for entry in names_in(&dir).map_err(std::io::Error::other)? {
+                std::fs::remove_file(dir.join(entry))?;
+            }
+            std::fs::remove_dir(&dir)
+        })();
+        match removed {
+            Ok(()) => {
+                let _ = writeln!(
+                    std::io::stderr(),
+                    "note: removed {}, left by an interrupted tripsim",
+                    dir.display()
+                );
+            }
+            Err(e) => {
+                let _ = writeln!(
+                    std::io::stderr(),
+                    "warning: cannot remove {}, left by an interrupted tripsim ({e})",
+                    dir.display()
+                );
+            }
+        }
+    }
+}
+
 /// What the signal handler removes: the temporary folders of the output being written.
 /// Held locked while the new output takes the old one's place, so that a signal waits
 /// for the swap to finish rather than interrupting it.
@@ -252,6 +420,7 @@ pub fn install_signal_cleanup() {
                 Temporary::Previous(p) => {
                     let _ = remove_output(p);
                     if let Some(parent) = p.parent() {
+                        let _ = std::fs::remove_file(parent.join(MANIFEST));
                         let _ = std::fs::remove_dir(parent);
                     }
                 }
@@ -295,15 +464,19 @@ pub fn write_dir_atomically(out: &Target, fill: impl FnOnce(&Path) -> Result<()>
     };
     std::fs::create_dir_all(&parent)
         .with_context(|| format!("cannot create {}", parent.display()))?;
-    let temp_dir = || {
-        tempfile::Builder::new()
-            .prefix(STAGING_PREFIX)
+    remove_stale(&parent);
+    let prefix = staging_prefix();
+    let temp_dir = |what: &str| {
+        let dir = tempfile::Builder::new()
+            .prefix(&prefix)
             .tempdir_in(&parent)
-            .with_context(|| format!("cannot create a temporary folder in {}", parent.display()))
+            .with_context(|| format!("cannot create a temporary folder in {}", parent.display()))?;
+        write_staging_manifest(dir.path(), what)?;
+        Ok::<_, anyhow::Error>(dir)
     };
     // The guard removes the staging folder on every error path; the registration, on a
     // signal.
-    let staging = temp_dir()?;
+    let staging = temp_dir("new output")?;
     let _registered = Registered::new(Temporary::Staging(staging.path().to_path_buf()));
     fill(staging.path()).with_context(|| format!("cannot write {}", target.display()))?;
     write_manifest(staging.path())?;
@@ -313,9 +486,10 @@ pub fn write_dir_atomically(out: &Target, fill: impl FnOnce(&Path) -> Result<()>
     out.check()?;
     let previous = if target.exists() {
         // Moved aside into a folder of its own, so that its name is free and unique.
-        let aside = temp_dir()?.keep();
+        let aside = temp_dir("previous output (in old)")?.keep();
         let old = aside.join("old");
         if let Err(e) = std::fs::rename(target, &old) {
+            let _ = std::fs::remove_file(aside.join(MANIFEST));
             let _ = std::fs::remove_dir(&aside);
             return Err(e)
                 .with_context(|| format!("cannot move the old {} aside", target.display()));
@@ -336,6 +510,7 @@ pub fn write_dir_atomically(out: &Target, fill: impl FnOnce(&Path) -> Result<()>
                     old.display()
                 )));
             }
+            let _ = std::fs::remove_file(aside.join(MANIFEST));
             let _ = std::fs::remove_dir(&aside);
         }
         return Err(e);
@@ -344,7 +519,9 @@ pub fn write_dir_atomically(out: &Target, fill: impl FnOnce(&Path) -> Result<()>
     let _ = staging.keep();
     drop(lock);
     if let Some((aside, old)) = previous {
-        let removed = remove_output(&old).and_then(|()| std::fs::remove_dir(&aside));
+        let removed = remove_output(&old)
+            .and_then(|()| std::fs::remove_file(aside.join(MANIFEST)))
+            .and_then(|()| std::fs::remove_dir(&aside));
         cleanup().retain(|t| *t != Temporary::Previous(old.clone()));
         if let Err(e) = removed {
             let _ = writeln!(

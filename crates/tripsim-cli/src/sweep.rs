@@ -44,13 +44,16 @@ pub fn plan(spec: &SweepSpec) -> Result<Plan> {
         },
         None => Sampling::Grid,
     };
-    Ok(Plan { varies, sampling })
+    let plan = Plan { varies, sampling };
+    // The number of cases is checked here, before any case is made.
+    plan.case_count()?;
+    Ok(plan)
 }
 
 pub fn sweep(input: &crate::Input, spec: &SweepSpec, out: &Path, allow_long: bool) -> Result<()> {
+    let plan = plan(spec)?;
     let (base, name) = input.load()?;
     let text = input.text()?;
-    let plan = plan(spec)?;
     let cases = plan.cases()?;
     let one = tripsim::workload::run(&base)
         .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;

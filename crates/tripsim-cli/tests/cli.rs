@@ -737,11 +737,7 @@ fn a_full_disk_is_an_error_naming_the_path() {
 #[test]
 fn work_past_the_bounds_is_refused_naming_the_key() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&[&str], &str); 6] = [
-        (
-            &["envelope", "--step", "1e-9 m"],
-            "--step: 1e-9 m would take about 4.35e12 bit depths",
-        ),
+    let cases: [(&[&str], &str); 3] = [
         (
             &[
                 "run",
@@ -763,10 +759,6 @@ fn work_past_the_bounds_is_refused_naming_the_key() {
             "model.time_step: 1e-9 s would take about 2.706e13 node steps",
         ),
         (
-            &["run", "--set", "solver.duration=1e9 s"],
-            "solver.duration: 1e9 s would take about 1e11 output rows",
-        ),
-        (
             &[
                 "run",
                 "--set",
@@ -776,10 +768,6 @@ fn work_past_the_bounds_is_refused_naming_the_key() {
             ],
             "solver.duration: 1e9 s would take about 1e6 output rows",
         ),
-        (
-            &["run", "--set", "solver.output_interval=1e-9 s"],
-            "solver.output_interval: 1e-9 s would take about 6e10 output rows",
-        ),
     ];
     for (args, message) in cases {
         let o = tripsim(dir.path(), args);
@@ -788,6 +776,47 @@ fn work_past_the_bounds_is_refused_naming_the_key() {
         assert!(stderr.contains(message), "{args:?}: {stderr}");
         assert!(stderr.contains("pass --allow-long"), "{args:?}: {stderr}");
         assert!(listing(dir.path()).is_empty(), "{args:?} wrote files");
+    }
+}
+
+/// Work past the memory bound (4 GB) is refused with and without `--allow-long`, which
+/// lifts the time bound only: today an output interval of 1e-9 s with --allow-long aborts
+/// allocating 480 GB. 6e10 + 1 rows of 170 bytes are 10 TB; 1e9 s at 0.01 s, 1e11 rows,
+/// 17 TB; the envelope at 1e-9 m, 4.35e12 depths of 170 bytes, 740 TB.
+#[test]
+fn memory_past_the_bound_is_refused_even_with_allow_long() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&[&str], &str); 3] = [
+        (
+            &["run", "--set", "solver.output_interval=1e-9 s"],
+            "solver.output_interval: 1e-9 s would need about 10 TB of memory for 6e10 output rows over 60 s simulated, past the bound of 4 GB",
+        ),
+        (
+            &["run", "--set", "solver.duration=1e9 s"],
+            "solver.duration: 1e9 s would need about 17 TB of memory for 1e11 output rows",
+        ),
+        (
+            &["envelope", "--step", "1e-9 m"],
+            "--step: 1e-9 m would need about 740 TB of memory for 4.35e12 bit depths",
+        ),
+    ];
+    for (args, message) in cases {
+        for allow in [false, true] {
+            let mut args = args.to_vec();
+            if allow {
+                args.push("--allow-long");
+            }
+            let o = tripsim(dir.path(), &args);
+            let stderr = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(1), "{args:?}: {stderr}");
+            assert!(stderr.contains(message), "{args:?}: {stderr}");
+            assert!(
+                stderr.contains("--allow-long lifts the time bound, never the memory bound"),
+                "{args:?}: {stderr}"
+            );
+            assert!(o.stdout.is_empty(), "{args:?} printed results");
+            assert!(listing(dir.path()).is_empty(), "{args:?} wrote files");
+        }
     }
 }
 
@@ -914,4 +943,149 @@ fn a_set_value_cannot_smuggle_in_another_key() {
         assert!(e.contains("--set: "), "{e}");
         assert!(e.contains("line break"), "{e}");
     }
+}
+
+/// `--out sub/.` is the folder `sub` for every command with `--out`: today it passes the
+/// up-front check and fails after all the work, moving the output to `sub/.`.
+#[test]
+fn out_with_a_trailing_dot_is_the_folder_itself() {
+    let dir = tempfile::tempdir().unwrap();
+    let runs: [(&[&str], &str); 4] = [
+        (&["run"], "summary.json"),
+        (&["envelope"], "envelope.csv"),
+        (&["modes", "--count", "2"], "modes.csv"),
+        (
+            &["sweep", "--vary", "damping.loss_factor=0.005:0.01:2"],
+            "sweep.csv",
+        ),
+    ];
+    for (k, (args, file)) in runs.iter().enumerate() {
+        for out in [format!("sub{k}/."), format!("nest{k}/./deep/./.")] {
+            let mut args = args.to_vec();
+            args.extend(["--out", &out]);
+            let stdout = ok(dir.path(), &args);
+            let folder = out.trim_end_matches("/.").replace("/./", "/");
+            assert!(dir.path().join(&folder).join(file).is_file(), "{args:?}");
+            assert!(stdout.contains(&format!("wrote {folder}/")), "{stdout}");
+            // Written again over itself: replaced, nothing left beside it.
+            ok(dir.path(), &args);
+            let parent = dir.path().join(&folder).parent().unwrap().to_path_buf();
+            assert!(
+                listing(&parent)
+                    .iter()
+                    .all(|n| !n.starts_with(".tripsim-out-")),
+                "{args:?}: {:?}",
+                listing(&parent)
+            );
+        }
+    }
+    // `.` and `sub/..` remain refused before any work.
+    for out in ["./.", "sub0/.."] {
+        let e = refused(dir.path(), &["run", "--out", out]);
+        assert!(e.contains("not . or .."), "{e}");
+    }
+}
+
+/// A temporary folder left by SIGKILL is removed by the next command writing into the
+/// same parent folder, since its name and manifest name its writer and that process is
+/// gone; folders tripsim cannot prove its own and stale are left alone.
+#[cfg(unix)]
+#[test]
+fn a_folder_left_by_sigkill_is_removed_by_the_next_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut child = Spawned::new(
+        dir.path(),
+        &[
+            "run",
+            "--set",
+            "solver.duration=30 s",
+            "--set",
+            "solver.output_interval=0.0001 s",
+            "--out",
+            "out",
+        ],
+    );
+    let started = std::time::Instant::now();
+    let staged = || {
+        listing(dir.path())
+            .into_iter()
+            .filter(|n| n.starts_with(".tripsim-out-"))
+            .collect::<Vec<_>>()
+    };
+    while staged().is_empty() {
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(120),
+            "no temporary folder appeared"
+        );
+        assert!(child.0.try_wait().unwrap().is_none(), "the run ended early");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    // The manifest is written with the folder; give it a moment, then SIGKILL.
+    std::thread::sleep(std::time::Duration::from_millis(50));
+    child.signal("-KILL");
+    child.0.wait().unwrap();
+    let left = staged();
+    assert_eq!(left.len(), 1, "{left:?}");
+    let pid = child.0.id();
+    assert!(
+        left[0].starts_with(&format!(".tripsim-out-{pid}-")),
+        "{left:?}"
+    );
+    let manifest =
+        std::fs::read_to_string(dir.path().join(&left[0]).join("tripsim-manifest.txt")).unwrap();
+    assert!(
+        manifest
+            .lines()
+            .any(|l| l.starts_with(&format!("# writer pid {pid} start "))),
+        "{manifest}"
+    );
+
+    // Look-alikes tripsim cannot prove its own and stale: no manifest; a manifest that
+    // names another writer; a writer that is running (this test, with its start time);
+    // a folder inside.
+    let me = std::process::id();
+    let stat = std::fs::read_to_string(format!("/proc/{me}/stat")).unwrap();
+    let my_start: u64 = stat[stat.rfind(')').unwrap() + 1..]
+        .split_whitespace()
+        .nth(19)
+        .unwrap()
+        .parse()
+        .unwrap();
+    let fake = |name: &str, manifest: Option<String>, sub: bool| {
+        let d = dir.path().join(name);
+        std::fs::create_dir(&d).unwrap();
+        std::fs::write(d.join("notes.txt"), "mine").unwrap();
+        if let Some(m) = manifest {
+            std::fs::write(d.join("tripsim-manifest.txt"), m).unwrap();
+        }
+        if sub {
+            std::fs::create_dir(d.join("keep")).unwrap();
+        }
+    };
+    let dead = "# Written by tripsim\n# writer pid 4194304 start 7\n".to_string();
+    fake(".tripsim-out-4194304-7-nomanifest", None, false);
+    fake(".tripsim-out-4194304-8-other", Some(dead.clone()), false);
+    fake(
+        &format!(".tripsim-out-{me}-{my_start}-running"),
+        Some(format!(
+            "# Written by tripsim\n# writer pid {me} start {my_start}\n"
+        )),
+        false,
+    );
+    fake(".tripsim-out-4194304-7-subfolder", Some(dead), true);
+    let mut kept = listing(dir.path());
+    kept.retain(|n| *n != left[0]);
+
+    let o = tripsim(dir.path(), &["run", "--out", "out"]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(
+        stderr.contains(&format!("removed ./{}", left[0])),
+        "{stderr}"
+    );
+    let mut expected = kept;
+    expected.push("out".into());
+    expected.sort();
+    assert_eq!(listing(dir.path()), expected);
+    assert_eq!(listing(&dir.path().join("out")), output_files());
 }

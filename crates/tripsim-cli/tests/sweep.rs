@@ -324,3 +324,73 @@ fn bad_sweep_value_names_the_key_and_writes_nothing() {
     assert!(stderr.contains("--samples"), "{stderr}");
     assert!(!dir.path().join("bad").exists());
 }
+
+/// Counts, grids and samples past the limit of 1 000 000 cases are refused while the flags
+/// are parsed (a list that long does not fit in an argument; the library's test has it), naming the `--vary` argument and the limit, in milliseconds and a few
+/// MB: today a count of 1e9 aborts allocating 24 GB, 18446744073709551615 panics, and 1e7
+/// is refused only after 3.9 s and 540 MB.
+#[test]
+fn sweeps_past_the_case_limit_are_refused_while_parsing() {
+    let dir = tempfile::tempdir().unwrap();
+    let key = "damping.loss_factor=0.005:0.01";
+    let cases: Vec<(Vec<String>, String)> = vec![
+        (
+            vec!["--vary".into(), format!("{key}:1000000000")],
+            format!("--vary {key}:1000000000: count 1000000000 is past the limit of 1000000 cases of a sweep"),
+        ),
+        (
+            vec!["--vary".into(), format!("{key}:18446744073709551615")],
+            format!("--vary {key}:18446744073709551615: count 18446744073709551615 is past the limit of 1000000 cases"),
+        ),
+        (
+            vec!["--vary".into(), format!("{key}:10000000")],
+            format!("--vary {key}:10000000: count 10000000 is past the limit"),
+        ),
+        (
+            vec![
+                "--vary".into(),
+                format!("{key}:1000"),
+                "--vary".into(),
+                "mud.density=1200:1300:1001".into(),
+            ],
+            format!("--vary {key}:1000 --vary mud.density=1200:1300:1001: the grid has 1000 x 1001 cases, past the limit of 1000000 cases"),
+        ),
+        (
+            vec![
+                "--vary".into(),
+                "mud.density=1200,1250,1300".into(),
+                "--vary".into(),
+                format!("{key}:400000"),
+            ],
+            format!("--vary mud.density=1200,1250,1300 --vary {key}:400000: the grid has 3 x 400000 cases, past the limit"),
+        ),
+        (
+            vec![
+                "--vary".into(),
+                "damping.loss_factor=0.005:0.01".into(),
+                "--samples".into(),
+                "1000000000".into(),
+            ],
+            "--samples: must be 1 to 1000000 (the limit of cases of a sweep), got 1000000000"
+                .into(),
+        ),
+    ];
+    for (flags, message) in cases {
+        let mut args: Vec<&str> = vec!["sweep"];
+        args.extend(flags.iter().map(String::as_str));
+        args.extend(["--out", "big"]);
+        let started = std::time::Instant::now();
+        let o = tripsim(dir.path(), &args);
+        let elapsed = started.elapsed();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        let shown = &flags.last().unwrap()[..flags.last().unwrap().len().min(60)];
+        assert_eq!(o.status.code(), Some(1), "{shown}: {stderr}");
+        assert!(stderr.contains(&message), "{shown}: {stderr}");
+        assert!(
+            elapsed < std::time::Duration::from_secs(2),
+            "{shown}: refused after {elapsed:?}"
+        );
+        assert!(o.stdout.is_empty());
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    }
+}

@@ -24,11 +24,22 @@ pub const MAX_CASES: usize = 1_000_000;
 
 /// A sweep specification that cannot be used.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("--vary {spec}: {reason}")]
+#[error("{}: {reason}", flag(spec))]
 pub struct SweepError {
     /// The `--vary` text (or flag) that is wrong.
     pub spec: String,
     pub reason: String,
+}
+
+/// The argument an error is about: `--vary key=...`, or a flag (`--samples`) as is.
+fn flag(spec: &str) -> String {
+    if spec.starts_with("--") {
+        spec.to_string()
+    } else if spec.is_empty() {
+        "--vary".to_string()
+    } else {
+        format!("--vary {spec}")
+    }
 }
 
 impl SweepError {
@@ -129,6 +140,15 @@ impl Vary {
             if items.iter().any(String::is_empty) {
                 return Err(SweepError::new(spec, "empty value in the list"));
             }
+            if items.len() > MAX_CASES {
+                return Err(SweepError::new(
+                    spec,
+                    format!(
+                        "the list has {} values, past the limit of {MAX_CASES} cases of a sweep",
+                        items.len()
+                    ),
+                ));
+            }
             Values::List(items)
         } else {
             let parts: Vec<&str> = text.split(':').collect();
@@ -143,12 +163,7 @@ impl Vary {
                     let (start, stop) =
                         (Endpoint::parse(spec, start)?, Endpoint::parse(spec, stop)?);
                     same_unit(spec, &start, &stop)?;
-                    let count: usize = count.trim().parse().map_err(|_| {
-                        SweepError::new(
-                            spec,
-                            format!("count \"{}\" is not a whole number", count.trim()),
-                        )
-                    })?;
+                    let count = range_count(spec, count.trim())?;
                     if count == 0 || (count == 1 && start.value != stop.value) {
                         return Err(SweepError::new(
                             spec,
@@ -172,6 +187,15 @@ impl Vary {
         })
     }
 
+    /// How many grid levels a counted range or list has (`None` for a plain range).
+    pub fn level_count(&self) -> Option<usize> {
+        match &self.values {
+            Values::List(items) => Some(items.len()),
+            Values::Range { count, .. } => Some(*count),
+            Values::Interval { .. } => None,
+        }
+    }
+
     /// The grid levels of a counted range or list, as value texts.
     fn levels(&self) -> Option<Vec<String>> {
         match &self.values {
@@ -192,6 +216,25 @@ impl Vary {
             ),
             Values::Interval { .. } => None,
         }
+    }
+}
+
+/// The count of `start:stop:count`: a whole number up to [`MAX_CASES`], refused here, as
+/// written, before any level is made (a count of 1e9 would otherwise allocate its levels).
+fn range_count(spec: &str, text: &str) -> Result<usize, SweepError> {
+    let digits = !text.is_empty() && text.bytes().all(|b| b.is_ascii_digit());
+    if !digits {
+        return Err(SweepError::new(
+            spec,
+            format!("count \"{text}\" is not a whole number"),
+        ));
+    }
+    match text.parse::<usize>() {
+        Ok(count) if count <= MAX_CASES => Ok(count),
+        _ => Err(SweepError::new(
+            spec,
+            format!("count {text} is past the limit of {MAX_CASES} cases of a sweep"),
+        )),
     }
 }
 
@@ -314,8 +357,10 @@ fn case_value(key: &str, text: String, level: Option<usize>) -> CaseValue {
 }
 
 impl Plan {
-    /// Check the plan and list its cases, in table order.
-    pub fn cases(&self) -> Result<Vec<Case>, SweepError> {
+    /// Check the plan and count its cases without making them: every key varied once, the
+    /// sampling fits the ranges, and the number of cases (the product of the grid's level
+    /// counts, or the samples) within [`MAX_CASES`].
+    pub fn case_count(&self) -> Result<usize, SweepError> {
         if self.varies.is_empty() {
             return Err(SweepError::new("", "give at least one --vary"));
         }
@@ -325,12 +370,68 @@ impl Plan {
             }
         }
         match self.sampling {
-            Sampling::Grid => self.grid(),
+            Sampling::Grid => {
+                let mut total = 1usize;
+                for v in &self.varies {
+                    let n = v.level_count().ok_or_else(|| {
+                        SweepError::new(
+                            &v.spec,
+                            "a plain range lo:hi is sampled: give --samples N, or a count (lo:hi:count)",
+                        )
+                    })?;
+                    // Saturating: any product past the limit is refused the same way.
+                    total = total.saturating_mul(n);
+                }
+                if total > MAX_CASES {
+                    let specs: Vec<&str> = self.varies.iter().map(|v| v.spec.as_str()).collect();
+                    let product = self
+                        .varies
+                        .iter()
+                        .map(|v| v.level_count().unwrap_or(0).to_string())
+                        .collect::<Vec<_>>()
+                        .join(" x ");
+                    return Err(SweepError::new(
+                        specs.join(" --vary "),
+                        format!(
+                            "the grid has {product} cases, past the limit of {MAX_CASES} cases of a sweep"
+                        ),
+                    ));
+                }
+                Ok(total)
+            }
+            Sampling::LatinHypercube { samples, .. } => {
+                if samples == 0 || samples > MAX_CASES {
+                    return Err(SweepError::new(
+                        "--samples",
+                        format!("must be 1 to {MAX_CASES} (the limit of cases of a sweep), got {samples}"),
+                    ));
+                }
+                if let Some(v) = self
+                    .varies
+                    .iter()
+                    .find(|v| !matches!(v.values, Values::Interval { .. }))
+                {
+                    return Err(SweepError::new(
+                        &v.spec,
+                        "with --samples every --vary is a plain range lo:hi",
+                    ));
+                }
+                Ok(samples)
+            }
+        }
+    }
+
+    /// Check the plan and list its cases, in table order.
+    pub fn cases(&self) -> Result<Vec<Case>, SweepError> {
+        let total = self.case_count()?;
+        match self.sampling {
+            Sampling::Grid => self.grid(total),
             Sampling::LatinHypercube { samples, seed } => self.latin_hypercube(samples, seed),
         }
     }
 
-    fn grid(&self) -> Result<Vec<Case>, SweepError> {
+    /// The full grid of `total` cases (counted and checked by [`Plan::case_count`]).
+    fn grid(&self, total: usize) -> Result<Vec<Case>, SweepError> {
         let mut levels = Vec::with_capacity(self.varies.len());
         for v in &self.varies {
             levels.push(v.levels().ok_or_else(|| {
@@ -340,13 +441,6 @@ impl Plan {
                 )
             })?);
         }
-        let total = levels
-            .iter()
-            .try_fold(1usize, |n, l| n.checked_mul(l.len()))
-            .filter(|&n| n <= MAX_CASES)
-            .ok_or_else(|| {
-                SweepError::new("", format!("the grid has more than {MAX_CASES} cases"))
-            })?;
         let mut cases = Vec::with_capacity(total);
         for index in 0..total {
             // Mixed-radix digits, the last key fastest.
@@ -369,12 +463,6 @@ impl Plan {
     }
 
     fn latin_hypercube(&self, samples: usize, seed: u64) -> Result<Vec<Case>, SweepError> {
-        if samples == 0 || samples > MAX_CASES {
-            return Err(SweepError::new(
-                "--samples",
-                format!("must be 1 to {MAX_CASES}, got {samples}"),
-            ));
-        }
         let mut ranges = Vec::with_capacity(self.varies.len());
         for v in &self.varies {
             match &v.values {
@@ -830,6 +918,81 @@ mod tests {
             .cases()
             .unwrap_err();
         assert!(e.reason.contains("twice"), "{e}");
+    }
+
+    /// Counts, lists and grids past the limit are refused while parsing, before a level
+    /// or a case is made: a count of 1e9 would otherwise allocate 1e9 value texts (24 GB),
+    /// and 18446744073709551615 overflow the capacity.
+    #[test]
+    fn counts_past_the_case_limit_are_refused_while_parsing() {
+        for count in [
+            "1000001",
+            "10000000",
+            "1000000000",
+            "18446744073709551615",
+            "99999999999999999999999",
+        ] {
+            let spec = format!("damping.loss_factor=0.005:0.01:{count}");
+            let e = Vary::parse(&spec).unwrap_err();
+            assert_eq!(e.spec, spec);
+            assert!(e.reason.contains("limit of 1000000 cases"), "{e}");
+            assert!(
+                e.to_string()
+                    .starts_with(&format!("--vary {spec}: count {count}")),
+                "{e}"
+            );
+        }
+        // The limit itself is a valid count.
+        assert!(Vary::parse("a=0:1:1000000").is_ok());
+        assert!(Vary::parse("a=0:1:-3")
+            .unwrap_err()
+            .reason
+            .contains("whole number"));
+        // A list longer than the limit.
+        let long = format!("a={}", vec!["1"; MAX_CASES + 1].join(","));
+        let e = Vary::parse(&long).unwrap_err();
+        assert!(
+            e.reason.contains("1000001 values, past the limit"),
+            "{}",
+            e.reason
+        );
+        // A product past the limit: counted, never made (1001 x 1000 = 1 001 000 cases).
+        let p = plan(&["a=0:1:1001", "b=0:1:1000"], Sampling::Grid);
+        let e = p.case_count().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "--vary a=0:1:1001 --vary b=0:1:1000: the grid has 1001 x 1000 cases, past the limit of 1000000 cases of a sweep"
+        );
+        assert_eq!(p.cases().unwrap_err(), e);
+        // A product that overflows usize is refused the same way.
+        let p = plan(
+            &[
+                "a=0:1:1000000",
+                "b=0:1:1000000",
+                "c=0:1:1000000",
+                "d=0:1:1000000",
+            ],
+            Sampling::Grid,
+        );
+        assert!(p
+            .case_count()
+            .unwrap_err()
+            .reason
+            .contains("past the limit"));
+        assert_eq!(
+            plan(&["a=0:1:1000", "b=1,2,3"], Sampling::Grid).case_count(),
+            Ok(3000)
+        );
+        // Latin-hypercube samples.
+        let lhs =
+            |samples| plan(&["a=0:1"], Sampling::LatinHypercube { samples, seed: 0 }).case_count();
+        let e = lhs(MAX_CASES + 1).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "--samples: must be 1 to 1000000 (the limit of cases of a sweep), got 1000001"
+        );
+        assert_eq!(lhs(usize::MAX).unwrap_err().spec, "--samples");
+        assert_eq!(lhs(MAX_CASES), Ok(MAX_CASES));
     }
 
     #[test]

@@ -94,6 +94,44 @@ impl Workload {
     }
 }
 
+impl Workload {
+    /// Why the work needs more memory than [`MAX_MEMORY_BYTES`], naming the key and the
+    /// estimate; `None` when it fits. Unlike the time and output bounds this one is never
+    /// lifted (`--allow-long`, `allow_long=True`): past it the process would not run long
+    /// but abort allocating (an output interval of 1e-9 s asks for 10 TB of rows).
+    #[must_use]
+    pub fn memory_excess(&self) -> Option<String> {
+        (self.memory_bytes > MAX_MEMORY_BYTES).then(|| {
+            format!(
+                "{}: {} would need about {} of memory for {}, past the bound of {}",
+                self.key,
+                self.value,
+                bytes(self.memory_bytes),
+                self.work,
+                bytes(MAX_MEMORY_BYTES),
+            )
+        })
+    }
+}
+
+/// The work of advancing a resumable simulator of a scenario by `span_s` simulated
+/// seconds, from `run`, the estimate of the scenario's whole run ([`run`]) of
+/// `duration_s`: the run's time per simulated second (both models' cost grows linearly
+/// with the simulated time), with nothing recorded (no output, no memory that grows).
+#[must_use]
+pub fn advance(run: &Workload, duration_s: f64, span_s: f64) -> Workload {
+    let span_s = span_s.max(0.0);
+    let seconds = run.seconds / duration_s * span_s;
+    Workload {
+        key: "until_s".to_string(),
+        value: format_si(span_s, Dimension::Time),
+        work: format!("{} simulated", duration(span_s)),
+        seconds,
+        output_bytes: 0.0,
+        memory_bytes: 0.0,
+    }
+}
+
 /// The work of a sweep of `cases` runs of `one` (the base case), `threads` at a time: the
 /// runs' time over the threads; memory and output of one table row per case (the sweep
 /// keeps each case's summary only) plus the runs in flight.
@@ -362,6 +400,45 @@ mod tests {
         let e = w.excess().expect("past the bound");
         // (4500 - 150) m / 1e-9 m = 4.35e12 depths: 4.7 years, 540 TB of output.
         assert!(e.starts_with("--step: 1e-9 m would take about 4.35e12 bit depths: about 4.7 years, 540 TB of output"), "{e}");
+    }
+
+    /// The memory bound, the one that is never lifted: an output interval of 1e-9 s over
+    /// the paper's 60 s is 6e10 + 1 rows of 170 bytes, 1.02e13 B = 10 TB; a long run at
+    /// 1000 s (1e6 rows, 170 MB) is past the time bound only.
+    #[test]
+    fn the_memory_bound_names_the_key_and_the_estimate() {
+        let w = run(&scenario(&["solver.output_interval=\"1e-9 s\""])).unwrap();
+        let e = w.memory_excess().expect("10 TB is past the memory bound");
+        assert_eq!(
+            e,
+            "solver.output_interval: 1e-9 s would need about 10 TB of memory for 6e10 output rows over 60 s simulated, past the bound of 4 GB"
+        );
+        let long = run(&scenario(&[
+            "solver.duration=\"1e9 s\"",
+            "solver.output_interval=\"1000 s\"",
+        ]))
+        .unwrap();
+        assert!(long.excess().is_some());
+        assert_eq!(long.memory_excess(), None);
+        assert_eq!(run(&scenario(&[])).unwrap().memory_excess(), None);
+        // A sweep of a million cases holds 1 kB per case: 1 GB, within the bound.
+        let one = run(&scenario(&[])).unwrap();
+        assert_eq!(sweep(&one, 1_000_000, 2).memory_excess(), None);
+    }
+
+    /// Advancing a simulator costs the run's time per simulated second: the paper's
+    /// two-mass run is 6 us x 6001 rows + 5 us x 60 s = 0.036306 s over 60 s, so 1e12 s
+    /// would take 6.051e8 s (19 years), and nothing is kept.
+    #[test]
+    fn advancing_a_simulator_costs_the_runs_time_per_simulated_second() {
+        let one = run(&scenario(&[])).unwrap();
+        assert!((one.seconds - 0.036306).abs() < 1e-12, "{}", one.seconds);
+        let w = advance(&one, 60.0, 1e12);
+        assert!((w.seconds - 6.051e8).abs() < 1.0, "{}", w.seconds);
+        assert_eq!((w.output_bytes, w.memory_bytes), (0.0, 0.0));
+        let e = w.excess().expect("past the time bound");
+        assert!(e.starts_with("until_s: 1e12 s would take about"), "{e}");
+        assert_eq!(advance(&one, 60.0, 60.0).excess(), None);
     }
 
     #[test]
