@@ -6,7 +6,9 @@
 //! parallel.
 
 use numpy::{IntoPyArray, PyArrayMethods};
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::{
+    PyFileNotFoundError, PyOSError, PyPermissionError, PyRuntimeError, PyValueError,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList};
 use tripsim::run::{into_trace_columns, OwnedColumnValues, TRACE_COLUMNS};
@@ -113,6 +115,47 @@ fn quantity(name: &str, value: &Bound<'_, PyAny>, dim: Dimension) -> PyResult<f6
     Ok(v)
 }
 
+/// Refuse work estimated past the command line's bounds: the memory bound always, the
+/// time and output bounds unless `allow_long` (the `--allow-long` of the command line).
+/// Raised as ValueError before anything is allocated or run.
+fn bounded(work: &tripsim::workload::Workload, allow_long: bool) -> PyResult<()> {
+    if let Some(why) = work.memory_excess() {
+        return Err(PyValueError::new_err(format!(
+            "{why}; allow_long=True lifts the time bound, never the memory bound"
+        )));
+    }
+    match work.excess() {
+        Some(why) if !allow_long => Err(PyValueError::new_err(format!(
+            "{why}; pass allow_long=True to run it anyway"
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// A scenario file that cannot be read, as the OSError for its cause (FileNotFoundError,
+/// PermissionError), with `filename` set to the path.
+fn read_error(path: &std::path::Path, e: &std::io::Error) -> PyErr {
+    let errno = e.raw_os_error().unwrap_or(0);
+    let text = e.to_string();
+    let reason = text.split(" (os error").next().unwrap_or(&text);
+    let args = (
+        errno,
+        format!("cannot read scenario: {reason}"),
+        path.display().to_string(),
+    );
+    match e.kind() {
+        std::io::ErrorKind::NotFound => PyFileNotFoundError::new_err(args),
+        std::io::ErrorKind::PermissionDenied => PyPermissionError::new_err(args),
+        _ => PyOSError::new_err(args),
+    }
+}
+
+/// Whether a str given to `Scenario.from_toml` is meant as a path: one line that ends in
+/// `.toml` or has no `=` (a scenario's text has a `key = value` on its lines).
+fn looks_like_a_path(s: &str) -> bool {
+    !s.contains('\n') && (s.trim_end().ends_with(".toml") || !s.contains('='))
+}
+
 /// A drilling scenario: the TOML text as written, the overrides applied to it, and the
 /// validated model (SI).
 ///
@@ -151,26 +194,20 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     /// Read a scenario: a path (str or os.PathLike) of a TOML file, or the TOML text.
-    /// A str that names an existing file is read as a path.
+    /// A str that names an existing file is read as a path; one line that ends in `.toml`
+    /// or has no `=` is a path too, so a missing file raises FileNotFoundError naming it.
     #[staticmethod]
     fn from_toml(py: Python<'_>, path_or_text: &Bound<'_, PyAny>) -> PyResult<Self> {
         let os = py.import("os")?;
         let is_pathlike = path_or_text.is_instance(&os.getattr("PathLike")?)?;
         let text = if is_pathlike {
             let path: std::path::PathBuf = path_or_text.extract()?;
-            std::fs::read_to_string(&path).map_err(|e| {
-                pyo3::exceptions::PyOSError::new_err(format!(
-                    "cannot read scenario {}: {e}",
-                    path.display()
-                ))
-            })?
+            std::fs::read_to_string(&path).map_err(|e| read_error(&path, &e))?
         } else {
             let s: String = path_or_text.extract()?;
             let path = std::path::Path::new(&s);
-            if !s.contains('\n') && path.is_file() {
-                std::fs::read_to_string(path).map_err(|e| {
-                    pyo3::exceptions::PyOSError::new_err(format!("cannot read scenario {s}: {e}"))
-                })?
+            if (!s.contains('\n') && path.is_file()) || looks_like_a_path(&s) {
+                std::fs::read_to_string(path).map_err(|e| read_error(path, &e))?
             } else {
                 s
             }
@@ -320,10 +357,14 @@ impl PyRun {
     }
 }
 
-/// Run a scenario with the model it names (the GIL is released while it runs).
+/// Run a scenario with the model it names (the GIL is released while it runs). Work
+/// estimated past the command line's bounds is refused with ValueError before it starts;
+/// `allow_long=True` lifts the time and output bounds, never the memory bound.
 #[pyfunction]
-fn run(py: Python<'_>, scenario: &PyScenario) -> PyResult<PyRun> {
+#[pyo3(signature = (scenario, allow_long = false))]
+fn run(py: Python<'_>, scenario: &PyScenario, allow_long: bool) -> PyResult<PyRun> {
     let s = scenario.run_scenario(py)?;
+    bounded(&tripsim::workload::run(&s).map_err(lib_err)?, allow_long)?;
     let result = py.detach(move || tripsim::run::run(&s)).map_err(lib_err)?;
     let model = result.model_name().to_string();
     let summary = serde_to_py(py, &result.summary_record())?.unbind();
@@ -407,17 +448,22 @@ fn swab<'py>(
 
 /// The highest pulling and running speed at each bit depth inside the pore-fracture
 /// window, at bit-depth steps of `step` (m, or a text with a unit).
+/// Steps estimated past the bounds are refused as by `run`.
 #[pyfunction]
-#[pyo3(signature = (scenario, step = None))]
+#[pyo3(signature = (scenario, step = None, allow_long = false))]
 fn envelope<'py>(
     py: Python<'py>,
     scenario: &PyScenario,
     step: Option<&Bound<'py, PyAny>>,
+    allow_long: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let step_m = match step {
         Some(s) => quantity("step", s, Dimension::Length)?,
         None => 30.0,
     };
+    let mut work = tripsim::workload::envelope(scenario.file.wellbore(), step_m);
+    work.key = "step".to_string();
+    bounded(&work, allow_long)?;
     let s = scenario.file.clone();
     let env = py
         .detach(move || tripsim::trip_speeds::envelope(s.wellbore(), step_m))
@@ -523,12 +569,15 @@ fn sweep_cases<'py>(
 /// Run one sweep case on a scenario (its own overrides first, then the case's) and return
 /// its row of the sweep table: `case`, each varied key's value as passed and its SI value
 /// (`<key>_si`), the summary outputs, and `error` (empty when the case ran). The GIL is
-/// released while it runs.
+/// released while it runs. A case estimated past the bounds is refused with ValueError as
+/// by `run` (`allow_long` as there).
 #[pyfunction]
+#[pyo3(signature = (scenario, case, allow_long = false))]
 fn run_case<'py>(
     py: Python<'py>,
     scenario: &PyScenario,
     case: &Bound<'py, PyDict>,
+    allow_long: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let index: usize = case
         .get_item("case")?
@@ -540,6 +589,13 @@ fn run_case<'py>(
         .extract()?;
     let c = tripsim::sweep::Case::from_overrides(index, &overrides).map_err(lib_err)?;
     let (text, fixed) = (scenario.text.clone(), scenario.overrides.clone());
+    // A case that is not valid is the row's error; one that is, is bounded as a run.
+    if let Ok(work) = tripsim::sweep::case_scenario(&text, &fixed, &c)
+        .map_err(drop)
+        .and_then(|s| tripsim::workload::run(&s).map_err(drop))
+    {
+        bounded(&work, allow_long)?;
+    }
     let result = py.detach(move || tripsim::sweep::run_case(&text, &fixed, &c));
     let row = PyDict::new(py);
     for column in tripsim::sweep::table(std::slice::from_ref(&result)) {
@@ -611,10 +667,24 @@ impl tripsim::sim::Recorder<tripsim::sim::two_mass::TwoMassSimulator> for LastIn
 /// integration) or the distributed string (explicit, at its time step). It starts from
 /// the static state at rest, under the scenario's `[hoist]` command. Times in s, lengths
 /// in m, forces in N, pressures in Pa, all from the static state, up positive.
-#[pyclass(module = "tripsim", name = "Simulator", unsendable)]
+///
+/// It may be used from any thread (one call at a time: a call while another thread's
+/// `advance` runs raises RuntimeError). `advance` runs in chunks of about
+/// [`CHUNK_WALL_S`] with the GIL released, and checks for Ctrl-C between them.
+#[pyclass(module = "tripsim", name = "Simulator")]
 struct PySimulator {
-    engine: Engine,
+    /// Behind a mutex only so that the class is `Sync` (the simulators are `Send`); the
+    /// Python object's own borrow flag keeps calls one at a time.
+    engine: std::sync::Mutex<Engine>,
+    /// The estimate of the scenario's whole run and its duration: the cost of advancing
+    /// per simulated second ([`tripsim::workload::advance`]).
+    run_work: tripsim::workload::Workload,
+    duration_s: f64,
 }
+
+/// Estimated wall time of one chunk of `Simulator.advance`, s: short enough that Ctrl-C
+/// answers at once, long enough that the checks between chunks cost nothing.
+const CHUNK_WALL_S: f64 = 0.05;
 
 #[pymethods]
 impl PySimulator {
@@ -652,24 +722,73 @@ impl PySimulator {
                 Engine::Distributed(Box::new(sim))
             }
         };
-        Ok(Self { engine })
+        let run_work = tripsim::workload::run(&s).map_err(lib_err)?;
+        Ok(Self {
+            engine: std::sync::Mutex::new(engine),
+            run_work,
+            duration_s: s.solver.duration_s,
+        })
     }
 
-    /// Advance to `until_s` (s); a time already passed does nothing.
-    fn advance(&mut self, until_s: f64) -> PyResult<()> {
-        let result = match &mut self.engine {
-            Engine::TwoMass { sim, last } => sim
-                .advance(until_s, &mut LastInstant(last))
-                .map_err(lib_err),
-            Engine::Distributed(sim) => sim.advance(until_s, &mut ()).map_err(lib_err),
+    /// Advance to `until_s` (s), forward only: a time before the time reached, or one that
+    /// is not finite, raises ValueError. Work estimated past the command line's time bound
+    /// (10 min) is refused with ValueError unless `allow_long=True`. Ctrl-C stops it with
+    /// KeyboardInterrupt at the time reached so far (from there it can be advanced again).
+    #[pyo3(signature = (until_s, allow_long = false))]
+    fn advance(&mut self, py: Python<'_>, until_s: f64, allow_long: bool) -> PyResult<()> {
+        if !until_s.is_finite() {
+            return Err(PyValueError::new_err(format!(
+                "until_s: must be a finite time in s, got {until_s}"
+            )));
+        }
+        let now = self.time_s();
+        // The distributed string resolves whole steps: the time reached may be up to half
+        // a step past the time asked for.
+        let slack = match &*self.engine_ref() {
+            Engine::TwoMass { .. } => 0.0,
+            Engine::Distributed(sim) => 0.5 * sim.time_step_s() * (1.0 + 1e-9),
         };
-        result
+        if until_s + slack < now {
+            return Err(PyValueError::new_err(format!(
+                "until_s: {until_s} s is before the time reached, {now} s; a simulation only goes forward (make a new Simulator to start again)"
+            )));
+        }
+        let work = tripsim::workload::advance(&self.run_work, self.duration_s, now, until_s);
+        bounded(&work, allow_long)?;
+        // Simulated seconds per chunk, from the run's cost per simulated second.
+        let per_s = self.run_work.seconds / self.duration_s;
+        let chunk_s = if per_s > 0.0 {
+            CHUNK_WALL_S / per_s
+        } else {
+            f64::INFINITY
+        };
+        let mut t = now;
+        while t < until_s {
+            let next = if t + chunk_s < until_s {
+                t + chunk_s
+            } else {
+                until_s
+            };
+            let engine = self.engine_mut();
+            py.detach(move || match engine {
+                Engine::TwoMass { sim, last } => sim
+                    .advance(next, &mut LastInstant(last))
+                    .map_err(tripsim::error::Error::from),
+                Engine::Distributed(sim) => sim
+                    .advance(next, &mut ())
+                    .map_err(tripsim::error::Error::from),
+            })
+            .map_err(lib_err)?;
+            py.check_signals()?;
+            t = next;
+        }
+        Ok(())
     }
 
     /// Time reached, s.
     #[getter]
     fn time_s(&self) -> f64 {
-        match &self.engine {
+        match &*self.engine_ref() {
             Engine::TwoMass { sim, .. } => sim.time_s(),
             Engine::Distributed(sim) => sim.time_s(),
         }
@@ -683,7 +802,8 @@ impl PySimulator {
     /// `velocities_m_s` of every node (numpy arrays, top to bit). None before the first
     /// advance of a two-mass model.
     fn state<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
-        let i = match &self.engine {
+        let engine = self.engine_ref();
+        let i = match &*engine {
             Engine::TwoMass { last, .. } => match last {
                 Some(i) => *i,
                 None => return Ok(None),
@@ -713,7 +833,7 @@ impl PySimulator {
         d.set_item("top_stuck", i.top_stuck)?;
         d.set_item("bha_stuck", i.bit_stuck)?;
         d.set_item("gel_broken", i.bit_gel_broken)?;
-        if let Engine::Distributed(sim) = &self.engine {
+        if let Engine::Distributed(sim) = &*engine {
             d.set_item(
                 "displacements_m",
                 sim.displacements_m().to_vec().into_pyarray(py),
@@ -763,7 +883,7 @@ impl PySimulator {
             )));
         }
         let t = self.time_s();
-        let current = match &self.engine {
+        let current = match &*self.engine_ref() {
             Engine::TwoMass { sim, .. } => sim.model().hoist.clone(),
             Engine::Distributed(sim) => sim.model().hoist.clone(),
         };
@@ -794,8 +914,22 @@ impl PySimulator {
 }
 
 impl PySimulator {
+    /// The engine, for a call that changes it (the borrow flag makes it exclusive).
+    fn engine_mut(&mut self) -> &mut Engine {
+        self.engine
+            .get_mut()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    /// The engine, for a call that reads it.
+    fn engine_ref(&self) -> std::sync::MutexGuard<'_, Engine> {
+        self.engine
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
     fn set_hoist(&mut self, hoist: tripsim::hoisting::Hoist) -> PyResult<()> {
-        match &mut self.engine {
+        match self.engine_mut() {
             Engine::TwoMass { sim, last } => sim
                 .set_hoist(hoist, &mut LastInstant(last))
                 .map_err(lib_err),

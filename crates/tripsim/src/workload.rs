@@ -114,18 +114,22 @@ impl Workload {
     }
 }
 
-/// The work of advancing a resumable simulator of a scenario by `span_s` simulated
-/// seconds, from `run`, the estimate of the scenario's whole run ([`run`]) of
-/// `duration_s`: the run's time per simulated second (both models' cost grows linearly
-/// with the simulated time), with nothing recorded (no output, no memory that grows).
+/// The work of advancing a resumable simulator of a scenario from `from_s` to `until_s`,
+/// from `run`, the estimate of the scenario's whole run ([`run`]) of `duration_s`: the
+/// run's time per simulated second (both models' cost grows linearly with the simulated
+/// time), with nothing recorded (no output, no memory that grows).
 #[must_use]
-pub fn advance(run: &Workload, duration_s: f64, span_s: f64) -> Workload {
-    let span_s = span_s.max(0.0);
+pub fn advance(run: &Workload, duration_s: f64, from_s: f64, until_s: f64) -> Workload {
+    let span_s = (until_s - from_s).max(0.0);
     let seconds = run.seconds / duration_s * span_s;
     Workload {
         key: "until_s".to_string(),
-        value: format_si(span_s, Dimension::Time),
-        work: format!("{} simulated", duration(span_s)),
+        value: format_si(until_s, Dimension::Time),
+        work: format!(
+            "{} simulated from {}",
+            duration(span_s),
+            format_si(from_s, Dimension::Time)
+        ),
         seconds,
         output_bytes: 0.0,
         memory_bytes: 0.0,
@@ -433,12 +437,17 @@ mod tests {
     fn advancing_a_simulator_costs_the_runs_time_per_simulated_second() {
         let one = run(&scenario(&[])).unwrap();
         assert!((one.seconds - 0.036306).abs() < 1e-12, "{}", one.seconds);
-        let w = advance(&one, 60.0, 1e12);
+        let w = advance(&one, 60.0, 0.0, 1e12);
         assert!((w.seconds - 6.051e8).abs() < 1.0, "{}", w.seconds);
         assert_eq!((w.output_bytes, w.memory_bytes), (0.0, 0.0));
         let e = w.excess().expect("past the time bound");
-        assert!(e.starts_with("until_s: 1e12 s would take about"), "{e}");
-        assert_eq!(advance(&one, 60.0, 60.0).excess(), None);
+        assert!(
+            e.starts_with("until_s: 1e12 s would take about 3.2e4 years simulated from 0 s: about 19 years"),
+            "{e}"
+        );
+        // 20 s more: 0.036306 / 60 x 20 = 0.012102 s.
+        assert!((advance(&one, 60.0, 40.0, 60.0).seconds - 0.012102).abs() < 1e-12);
+        assert_eq!(advance(&one, 60.0, 0.0, 60.0).excess(), None);
     }
 
     #[test]

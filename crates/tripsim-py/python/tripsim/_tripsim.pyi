@@ -23,8 +23,9 @@ class Scenario:
 
     @staticmethod
     def from_toml(path_or_text: Union[str, "os.PathLike[str]"]) -> "Scenario":
-        """Read a scenario file (path) or TOML text; a str naming an existing file is a path.
-        Raises ScenarioError naming the key of a wrong value."""
+        """Read a scenario file (path) or TOML text; a str naming an existing file is a path,
+        and so is one line ending in ``.toml`` or without ``=`` (a missing file raises
+        FileNotFoundError naming it). Raises ScenarioError naming the key of a wrong value."""
     @staticmethod
     def default() -> "Scenario":
         """The built-in default case: the paper's 4500 m pull."""
@@ -66,11 +67,15 @@ class Result:
 class Simulator:
     """A resumable simulation of a scenario's model (two-mass or distributed), for
     co-simulation: advance it, read its state, change the hoist command, advance again.
-    SI units; displacements from the static state, up positive."""
+    SI units; displacements from the static state, up positive. Usable from any thread,
+    one call at a time (a call while another thread advances it raises RuntimeError)."""
 
     def __init__(self, scenario: Scenario) -> None: ...
-    def advance(self, until_s: float) -> None:
-        """Advance to `until_s` (s)."""
+    def advance(self, until_s: float, allow_long: bool = False) -> None:
+        """Advance to `until_s` (s), forward only: a time that is not finite or is before
+        ``time_s`` raises ValueError, as does work past the command line's time bound
+        (10 min) unless ``allow_long=True``. Runs with the GIL released in chunks; Ctrl-C
+        raises KeyboardInterrupt at the time reached, from which it can go on."""
     @property
     def time_s(self) -> float:
         """Time reached, s."""
@@ -89,8 +94,10 @@ class Simulator:
         """A new block-speed trapezoid through the drilling line from the time reached on
         (m/s, m, s; ramps 4 s by default); the previous command must have stopped."""
 
-def run(scenario: Scenario) -> Result:
-    """Run a scenario with the model it names (GIL released). Raises SimulationError."""
+def run(scenario: Scenario, allow_long: bool = False) -> Result:
+    """Run a scenario with the model it names (GIL released). Raises SimulationError.
+    Work past the command line's bounds raises ValueError before it starts;
+    ``allow_long=True`` lifts the time and output bounds, never the memory bound."""
 
 def swab(
     scenario: Scenario,
@@ -101,9 +108,12 @@ def swab(
     """Steady swab ("out") or surge ("in") pressure at one pipe speed (m/s or a text with
     a unit, e.g. "90 ft/min"), per annular section; pressures in Pa."""
 
-def envelope(scenario: Scenario, step: Union[float, str, None] = None) -> dict[str, Any]:
+def envelope(
+    scenario: Scenario, step: Union[float, str, None] = None, allow_long: bool = False
+) -> dict[str, Any]:
     """Highest pulling and running speed (m/s) at each bit depth inside the pore-fracture
-    window; ``step`` the bit-depth step (m or a text with a unit; default 30 m)."""
+    window; ``step`` the bit-depth step (m or a text with a unit; default 30 m). Bounded
+    as :func:`run` (``allow_long`` as there)."""
 
 def modes(
     scenario: Scenario,
@@ -120,11 +130,15 @@ def sweep_cases(
     vary: list[str], samples: Optional[int] = None, seed: int = 0
 ) -> list[dict[str, Any]]:
     """The cases of ``tripsim sweep --vary ... [--samples N --seed S]``:
-    ``[{"case": 0, "overrides": ["key.path=value", ...]}, ...]`` in table order."""
+    ``[{"case": 0, "overrides": ["key.path=value", ...]}, ...]`` in table order. More
+    than 1 000 000 cases raise ValueError before any is made."""
 
-def run_case(scenario: Scenario, case: dict[str, Any]) -> dict[str, Any]:
+def run_case(
+    scenario: Scenario, case: dict[str, Any], allow_long: bool = False
+) -> dict[str, Any]:
     """One case's row of the sweep table (``case``, ``<key>``, ``<key>_si``, the summary
-    outputs, ``error``), as ``tripsim sweep`` writes it (GIL released)."""
+    outputs, ``error``), as ``tripsim sweep`` writes it (GIL released). A case past the
+    bounds raises ValueError as :func:`run` (``allow_long`` as there)."""
 
 def trace_units() -> dict[str, str]:
     """SI unit of each trace column."""
