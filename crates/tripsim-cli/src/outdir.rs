@@ -366,13 +366,7 @@ pub fn remove_stale(parent: &Path) {
             }
             Some(_) => continue,
         }
-        let removed = (|| -> std::io::Result<()> {
-            for entry in names_in(&dir).map_err(std::io::Error::other)? {
-                std::fs::remove_file(dir.join(entry))?;
-            }
-            std::fs::remove_dir(&dir)
-        })();
-        match removed {
+        match remove_plain_folder(&dir) {
             Ok(()) => {
                 let _ = writeln!(
                     std::io::stderr(),
@@ -389,6 +383,15 @@ pub fn remove_stale(parent: &Path) {
             }
         }
     }
+}
+
+/// Remove a folder that holds only plain files (checked by [`not_stale`]): its files by
+/// name, then the folder, which fails if anything else appeared in it meanwhile.
+fn remove_plain_folder(dir: &Path) -> std::io::Result<()> {
+    for entry in names_in(dir).map_err(std::io::Error::other)? {
+        std::fs::remove_file(dir.join(entry))?;
+    }
+    std::fs::remove_dir(dir)
 }
 
 /// What the signal handler removes: the temporary folders of the output being written.

@@ -780,8 +780,8 @@ fn work_past_the_bounds_is_refused_naming_the_key() {
 }
 
 /// Work past the memory bound (4 GB) is refused with and without `--allow-long`, which
-/// lifts the time bound only: today an output interval of 1e-9 s with --allow-long aborts
-/// allocating 480 GB. 6e10 + 1 rows of 170 bytes are 10 TB; 1e9 s at 0.01 s, 1e11 rows,
+/// lifts the time bound only (unchecked, an output interval of 1e-9 s with --allow-long
+/// would abort allocating 480 GB). 6e10 + 1 rows of 170 bytes are 10 TB; 1e9 s at 0.01 s, 1e11 rows,
 /// 17 TB; the envelope at 1e-9 m, 4.35e12 depths of 170 bytes, 740 TB.
 #[test]
 fn memory_past_the_bound_is_refused_even_with_allow_long() {
@@ -945,8 +945,9 @@ fn a_set_value_cannot_smuggle_in_another_key() {
     }
 }
 
-/// `--out sub/.` is the folder `sub` for every command with `--out`: today it passes the
-/// up-front check and fails after all the work, moving the output to `sub/.`.
+/// `--out sub/.` is the folder `sub` for every command with `--out` (not normalised, it
+/// would pass the up-front check and fail after all the work, moving the output to
+/// `sub/.`).
 #[test]
 fn out_with_a_trailing_dot_is_the_folder_itself() {
     let dir = tempfile::tempdir().unwrap();

@@ -326,9 +326,10 @@ fn bad_sweep_value_names_the_key_and_writes_nothing() {
 }
 
 /// Counts, grids and samples past the limit of 1 000 000 cases are refused while the flags
-/// are parsed (a list that long does not fit in an argument; the library's test has it), naming the `--vary` argument and the limit, in milliseconds and a few
-/// MB: today a count of 1e9 aborts allocating 24 GB, 18446744073709551615 panics, and 1e7
-/// is refused only after 3.9 s and 540 MB.
+/// are parsed, naming the `--vary` argument and the limit, in milliseconds and a few MB
+/// (made before they are counted, a count of 1e9 would abort allocating 24 GB,
+/// 18446744073709551615 panic, and 1e7 be refused only after 3.9 s and 540 MB). A list
+/// that long does not fit in one argument; the library's unit test has it.
 #[test]
 fn sweeps_past_the_case_limit_are_refused_while_parsing() {
     let dir = tempfile::tempdir().unwrap();

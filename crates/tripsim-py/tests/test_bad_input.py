@@ -37,7 +37,7 @@ def python(code, timeout=120):
 
 
 def test_advance_refuses_a_time_that_is_not_finite():
-    """Today advance(nan) never returns: every comparison with NaN is false."""
+    """Unchecked, advance(nan) would never return: every comparison with NaN is false."""
     out = python(
         """
         import math, tripsim
@@ -65,7 +65,7 @@ def test_advance_refuses_a_time_that_is_not_finite():
 
 @pytest.mark.parametrize("kind", ["two-mass", "distributed"])
 def test_advance_only_goes_forward(kind):
-    """Today 20 -> 10 -> -1 is accepted and time_s goes back with it."""
+    """Unchecked, 20 -> 10 -> -1 would be accepted and time_s go back with it."""
     s = tripsim.Scenario.default() if kind == "two-mass" else distributed()
     sim = tripsim.Simulator(s)
     sim.advance(20.0)
@@ -127,8 +127,8 @@ def test_ctrl_c_stops_advance_and_it_can_go_on():
 
 
 def test_a_simulator_works_from_another_thread():
-    """Today a Simulator used from another thread raises PanicException (a BaseException)
-    with a backtrace; it now runs there, and gives the numbers it gives at home."""
+    """A class bound to its thread would raise PanicException (a BaseException) with a
+    backtrace there; the Simulator runs there, and gives the numbers it gives at home."""
     home = tripsim.Simulator(tripsim.Scenario.default())
     home.advance(5.0)
     sim = tripsim.Simulator(tripsim.Scenario.default())
@@ -206,8 +206,8 @@ def test_runs_past_the_bounds_are_refused_as_the_cli_refuses_them(cli):
 
 
 def test_huge_sweeps_are_refused_before_any_case_is_made():
-    """Today a count of 1e9 aborts the interpreter allocating 24 GB and
-    18446744073709551615 raises PanicException (capacity overflow)."""
+    """Unchecked, a count of 1e9 would abort the interpreter allocating 24 GB and
+    18446744073709551615 raise PanicException (capacity overflow)."""
     key = "damping.loss_factor=0.005:0.01"
     for count in ["1000000000", "18446744073709551615", "10000000"]:
         started = time.monotonic()
@@ -226,7 +226,7 @@ def test_huge_sweeps_are_refused_before_any_case_is_made():
 
 
 def test_a_missing_scenario_file_is_named(tmp_path):
-    """Today from_toml("/nonexistent/x.toml") reports invalid TOML."""
+    """A missing path is not read as TOML text (which would report invalid TOML)."""
     for given in ["/nonexistent/x.toml", pathlib.Path("/nonexistent/x.toml"), "no-such-case"]:
         with pytest.raises(FileNotFoundError) as e:
             tripsim.Scenario.from_toml(given)

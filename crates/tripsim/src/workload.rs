@@ -442,7 +442,9 @@ mod tests {
         assert_eq!((w.output_bytes, w.memory_bytes), (0.0, 0.0));
         let e = w.excess().expect("past the time bound");
         assert!(
-            e.starts_with("until_s: 1e12 s would take about 3.2e4 years simulated from 0 s: about 19 years"),
+            e.starts_with(
+                "until_s: 1e12 s would take about 32000 years simulated from 0 s: about 19 years"
+            ),
             "{e}"
         );
         // 20 s more: 0.036306 / 60 x 20 = 0.012102 s.
