@@ -673,23 +673,41 @@ fn swab_pressure_rows(s: &mut String, r: &tripsim::trip_speeds::SteadySwab) {
         ),
     );
     let w = &r.window;
+    if w.pore_critical_depth_m
+        .or(w.fracture_critical_depth_m)
+        .is_some()
+    {
+        row(
+            s,
+            "window checked over",
+            "the exposed open hole, casing shoe to hole depth".to_string(),
+        );
+    }
+    // Each edge at its critical depth: where the margin to it is least.
     let edge = |label: &str,
                 emw: Option<f64>,
                 p: Option<f64>,
                 left: Option<f64>,
+                at: (Option<f64>, Option<f64>),
                 s: &mut String| {
-        if let (Some(emw), Some(p), Some(left)) = (emw, p, left) {
+        if let (Some(p), Some(left), (Some(md), Some(tvd))) = (p, left, at) {
+            let emw = emw.map_or(String::new(), |e| {
+                format!(", EMW {e:.1} kg/m3 ({:.3} ppg)", ppg(e))
+            });
+            let left_ppg = if tvd > 0.0 {
+                format!(", {:.3} ppg", ppg(left / (tripsim::GRAVITY_M_S2 * tvd)))
+            } else {
+                String::new()
+            };
             row(
                 s,
                 label,
                 format!(
-                    "{:.1} kPa ({:.1} psi), EMW {emw:.1} kg/m3 ({:.3} ppg); margin left {:.1} kPa ({:.1} psi, {:.3} ppg)",
+                    "least margin at {md:.1} m MD ({tvd:.1} m TVD): edge {:.1} kPa ({:.1} psi){emw}; margin left {:.1} kPa ({:.1} psi{left_ppg})",
                     p / 1e3,
                     psi(p),
-                    ppg(emw),
                     left / 1e3,
                     psi(left),
-                    ppg(left / (tripsim::GRAVITY_M_S2 * r.true_vertical_depth_m))
                 ),
             );
         } else {
@@ -701,6 +719,7 @@ fn swab_pressure_rows(s: &mut String, r: &tripsim::trip_speeds::SteadySwab) {
         w.lower_emw_kg_m3,
         w.lower_pressure_pa,
         w.margin_above_lower_pa,
+        (w.pore_critical_depth_m, w.pore_critical_tvd_m),
         s,
     );
     edge(
@@ -708,6 +727,7 @@ fn swab_pressure_rows(s: &mut String, r: &tripsim::trip_speeds::SteadySwab) {
         w.upper_emw_kg_m3,
         w.upper_pressure_pa,
         w.margin_below_upper_pa,
+        (w.fracture_critical_depth_m, w.fracture_critical_tvd_m),
         s,
     );
     row(s, "verdict", verdict_text(w.verdict, w.at_rest));
@@ -751,29 +771,40 @@ pub fn envelope_table(name: &str, e: &tripsim::trip_speeds::Envelope) -> String 
         Limit::Capped => format!(">= {v:.1} m/s"),
     };
     let mut s = String::new();
+    let edge = |emw: Option<f64>| match emw {
+        Some(d) => format!("{d:.1} kg/m3 ({:.2} ppg)", ppg(d)),
+        None => "by the pressure profile".to_string(),
+    };
     let _ = writeln!(
         s,
-        "tripsim envelope: {name}\npore {:.1} kg/m3 ({:.2} ppg), fracture {:.1} kg/m3 ({:.2} ppg), trip margin {:.1} kg/m3 ({:.2} ppg) EMW",
-        e.pore_pressure_emw_kg_m3,
-        ppg(e.pore_pressure_emw_kg_m3),
-        e.fracture_pressure_emw_kg_m3,
-        ppg(e.fracture_pressure_emw_kg_m3),
+        "tripsim envelope: {name}\npore {}, fracture {}, trip margin {:.1} kg/m3 ({:.2} ppg) EMW\nwindow checked over the open hole from {:.1} m to {:.1} m MD; at: where the limit speed reaches the window's edge",
+        edge(e.pore_pressure_emw_kg_m3),
+        edge(e.fracture_pressure_emw_kg_m3),
         e.trip_margin_kg_m3,
-        ppg(e.trip_margin_kg_m3)
+        ppg(e.trip_margin_kg_m3),
+        e.open_hole_top_m,
+        e.open_hole_bottom_m,
     );
     let _ = writeln!(
         s,
-        "  {:>12} {:>10} {:>26} {:>26}",
-        "bit depth [m]", "TVD [m]", "max pulling speed", "max running speed"
+        "  {:>12} {:>10} {:>26} {:>10} {:>26} {:>10}",
+        "bit depth [m]",
+        "TVD [m]",
+        "max pulling speed",
+        "at [m MD]",
+        "max running speed",
+        "at [m MD]"
     );
     for r in &e.rows {
         let _ = writeln!(
             s,
-            "  {:>12.1} {:>10.1} {:>26} {:>26}",
+            "  {:>12.1} {:>10.1} {:>26} {:>10.1} {:>26} {:>10.1}",
             r.bit_depth_m,
             r.true_vertical_depth_m,
             speed(r.max_pull_speed_m_s, r.pull_limit),
-            speed(r.max_run_speed_m_s, r.run_limit)
+            r.pull_critical_depth_m,
+            speed(r.max_run_speed_m_s, r.run_limit),
+            r.run_critical_depth_m
         );
     }
     s

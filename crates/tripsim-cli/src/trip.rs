@@ -11,7 +11,7 @@ use tripsim::scenario::trip::MAX_TRACE_ROWS;
 use tripsim::trip::{TripRun, TripTrace};
 
 /// Columns of stands.csv, in order.
-pub const STAND_COLUMNS: [&str; 31] = [
+pub const STAND_COLUMNS: [&str; 37] = [
     "stand",
     "bit_start_m",
     "bit_end_m",
@@ -43,6 +43,12 @@ pub const STAND_COLUMNS: [&str; 31] = [
     "speed_limit",
     "ton_miles",
     "window",
+    "min_pore_margin_Pa",
+    "pore_critical_depth_m",
+    "pore_critical_tvd_m",
+    "max_fracture_excess_Pa",
+    "fracture_critical_depth_m",
+    "fracture_critical_tvd_m",
 ];
 
 /// Columns of a trip's trace.csv, in order.
@@ -177,6 +183,12 @@ fn write_stands(path: &Path, run: &TripRun) -> Result<()> {
             r.speed_limit.to_string(),
             number(r.ton_miles),
             window.to_string(),
+            opt(r.min_pore_margin_pa),
+            opt(r.pore_critical_depth_m),
+            opt(r.pore_critical_tvd_m),
+            opt(r.max_fracture_excess_pa),
+            opt(r.fracture_critical_depth_m),
+            opt(r.fracture_critical_tvd_m),
         ])?;
     }
     w.flush()?;
@@ -334,6 +346,24 @@ fn table(name: &str, run: &TripRun, elapsed: std::time::Duration) -> String {
             "{:.1} / {:.1} kg/m3 (stands {} / {})",
             s.min_emw.value, s.max_emw.value, s.min_emw.stand, s.max_emw.stand
         ),
+    );
+    let worst = |w: &Option<tripsim::trip::run::WorstMargin>| match w {
+        Some(w) => format!(
+            "{:.0} kPa at {:.1} m MD ({:.1} m TVD), stand {}",
+            w.value_pa / 1e3,
+            w.depth_m,
+            w.tvd_m,
+            w.stand
+        ),
+        None => "no edge given".to_string(),
+    };
+    row(
+        "least margin to pore + margin (open hole)",
+        worst(&s.min_pore_margin),
+    );
+    row(
+        "largest excess over fracture - margin",
+        worst(&s.max_fracture_excess),
     );
     row(
         "window violations (stands)",

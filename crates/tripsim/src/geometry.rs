@@ -183,10 +183,14 @@ pub struct Well {
     pub casing_shoe_depth_m: f64,
     /// Hole inclination from vertical (straight hole).
     pub inclination_rad: f64,
-    /// Pore pressure at the bit, as an equivalent mud weight.
+    /// Pore pressure as a constant equivalent mud weight over the open hole (None when
+    /// not given, or given by [`Self::pressure_profile`]).
     pub pore_pressure_emw_kg_m3: Option<f64>,
-    /// Fracture pressure at the bit, as an equivalent mud weight.
+    /// Fracture pressure as a constant equivalent mud weight over the open hole.
     pub fracture_pressure_emw_kg_m3: Option<f64>,
+    /// Pore and fracture pressure against true vertical depth, linear between rows
+    /// (`[[well.pressure_profile]]`); empty when the constant EMWs above are used.
+    pub pressure_profile: Vec<crate::formation::PressureRow>,
     /// Margin kept inside the pore-fracture window, as an equivalent mud weight.
     pub trip_margin_kg_m3: f64,
 }
@@ -195,6 +199,16 @@ impl Well {
     /// True vertical depth of a point at measured depth `md` (straight hole).
     pub fn true_vertical_depth_m(&self, measured_depth_m: f64) -> f64 {
         measured_depth_m * self.inclination_rad.cos()
+    }
+
+    /// Whether the pore pressure is given (a constant EMW or the profile).
+    pub fn has_pore_pressure(&self) -> bool {
+        self.pore_pressure_emw_kg_m3.is_some() || !self.pressure_profile.is_empty()
+    }
+
+    /// Whether the fracture pressure is given (a constant EMW or the profile).
+    pub fn has_fracture_pressure(&self) -> bool {
+        self.fracture_pressure_emw_kg_m3.is_some() || !self.pressure_profile.is_empty()
     }
 
     /// Pressure of an equivalent mud weight at measured depth `md`: EMW g TVD.

@@ -26,6 +26,9 @@
 //! - [`rheology`]: drilling-mud flow laws (Newtonian, Bingham, power law,
 //!   Herschel-Bulkley), Fann fits and the API RP 13D friction factors;
 //! - [`swab`]: gel breaking, swab/surge and inertial pressure of the moving string;
+//! - [`formation`]: the pore/fracture window of the exposed open hole (shoe to hole
+//!   depth, constant EMWs or a profile) and the annulus pressure along it: the least
+//!   margins and their critical depths;
 //! - [`trip_speeds`]: steady surge/swab of a trip and the safe trip-speed envelope;
 //! - [`friction`]: Coulomb contacts with static and kinetic limits;
 //! - [`damping`]: viscous and structural (hysteretic) damping;
@@ -56,6 +59,7 @@ pub mod distributed;
 pub mod distributed_dynamics;
 pub mod drawworks;
 pub mod error;
+pub mod formation;
 pub mod friction;
 pub mod gel;
 pub mod geometry;

@@ -3,9 +3,11 @@
 //! Pulling lowers the bottom-hole pressure by the swab pressure, running in raises it by
 //! the surge pressure. The pressure must stay above the pore pressure (else the well
 //! flows: a kick) and below the fracture pressure (else mud is lost), each with a trip
-//! margin. For each bit depth the envelope is the highest steady pipe speed in each
-//! direction that keeps the bottom-hole pressure inside that window.
+//! margin, at every depth of the open hole the well exposes, shoe to hole depth
+//! ([`crate::formation`]). For each bit depth the envelope is the highest steady pipe
+//! speed in each direction that keeps the annulus pressure inside that window there.
 
+use crate::formation::{AnnulusState, Critical, FormationWindow, Margins, PressureShare};
 use crate::geometry::annular_sections;
 use crate::swab::{gel_breaking_gradient, pipe_gel_breaking_gradient, SectionReport, SwabModel};
 use crate::system::Wellbore;
@@ -37,35 +39,57 @@ pub struct SteadySwab {
     pub sections: Vec<SectionReport>,
 }
 
-/// Where a bottom-hole pressure lies in the window pore + margin .. fracture - margin.
+/// Where the annulus pressure lies in the window pore + margin .. fracture - margin over
+/// the exposed open hole.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Verdict {
-    /// Between the edges that are given.
+    /// Between the edges that are given, at every exposed depth.
     Inside,
-    /// Below pore pressure + trip margin: the well may flow (a kick).
+    /// Below pore pressure + trip margin somewhere in the open hole: the well may flow (a
+    /// kick).
     BelowPorePlusMargin,
-    /// Above fracture pressure - trip margin: mud may be lost to the formation.
+    /// Above fracture pressure - trip margin somewhere: mud may be lost to the formation.
     AboveFractureMinusMargin,
     /// Neither pore nor fracture pressure is given.
     NoWindow,
 }
 
-/// The bottom-hole pressure of a [`SteadySwab`] against the window, at the bit's true
-/// vertical depth. Each edge is present when the scenario gives its pressure.
+impl Verdict {
+    /// The verdict of the least margins (negative: broken); the pore side first.
+    pub fn of(m: &Margins) -> Self {
+        match (m.pore, m.fracture) {
+            (None, None) => Verdict::NoWindow,
+            (Some(p), _) if p.margin_pa < 0.0 => Verdict::BelowPorePlusMargin,
+            (_, Some(f)) if f.margin_pa < 0.0 => Verdict::AboveFractureMinusMargin,
+            _ => Verdict::Inside,
+        }
+    }
+}
+
+/// The annulus pressure of a [`SteadySwab`] against the window over the exposed open hole
+/// (casing shoe to hole depth; [`crate::formation`]). Each edge is present when the
+/// scenario gives its pressure; its values are those at the depth where the margin to it
+/// is least (the critical depth).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct WindowCheck {
-    /// Pore pressure + trip margin, as an equivalent mud weight and at the bit.
+    /// Pore pressure + trip margin at the pore side's critical depth, as an equivalent mud
+    /// weight (None at zero true vertical depth) and as a pressure.
     pub lower_emw_kg_m3: Option<f64>,
     pub lower_pressure_pa: Option<f64>,
-    /// Fracture pressure - trip margin.
+    /// Fracture pressure - trip margin at the fracture side's critical depth.
     pub upper_emw_kg_m3: Option<f64>,
     pub upper_pressure_pa: Option<f64>,
-    /// Bottom-hole pressure - lower edge (negative: below it), Pa.
+    /// Least of annulus pressure - lower edge over the open hole (negative: below it), Pa.
     pub margin_above_lower_pa: Option<f64>,
-    /// Upper edge - bottom-hole pressure (negative: above it), Pa.
+    /// Least of upper edge - annulus pressure (negative: above it), Pa.
     pub margin_below_upper_pa: Option<f64>,
-    /// The moving string's bottom-hole pressure.
+    /// Where each least margin is reached, measured and true vertical depth.
+    pub pore_critical_depth_m: Option<f64>,
+    pub pore_critical_tvd_m: Option<f64>,
+    pub fracture_critical_depth_m: Option<f64>,
+    pub fracture_critical_tvd_m: Option<f64>,
+    /// The moving string's annulus pressure.
     pub verdict: Verdict,
     /// The hydrostatic pressure alone (string at rest).
     pub at_rest: Verdict,
@@ -88,48 +112,52 @@ pub enum SteadySwabError {
     InvalidInput(String),
 }
 
-/// The window edges at true vertical depth `tvd_m`: (pore + margin, fracture - margin)
-/// as EMWs, each when given.
-fn window_edges(wb: Wellbore<'_>) -> (Option<f64>, Option<f64>) {
-    let w = wb.well;
-    let margin = w.trip_margin_kg_m3;
-    (
-        w.pore_pressure_emw_kg_m3.map(|p| p + margin),
-        w.fracture_pressure_emw_kg_m3.map(|f| f - margin),
-    )
+/// The hydrostatic gradient of the wellbore's mud per measured metre, rho g cos I, Pa/m.
+fn mud_gradient_pa_m(wb: Wellbore<'_>) -> f64 {
+    wb.mud.density_kg_m3 * GRAVITY_M_S2 * wb.well.inclination_rad.cos()
 }
 
-fn verdict(pressure_pa: f64, lower_pa: Option<f64>, upper_pa: Option<f64>) -> Verdict {
-    match (lower_pa, upper_pa) {
-        (None, None) => Verdict::NoWindow,
-        (Some(lo), _) if pressure_pa < lo => Verdict::BelowPorePlusMargin,
-        (_, Some(hi)) if pressure_pa > hi => Verdict::AboveFractureMinusMargin,
-        _ => Verdict::Inside,
-    }
+/// The least margins over the open hole with the bit at `bit_depth_m` of the steady model
+/// `model` moving at `v` (up positive): the annulus pressure from the exact cumulative
+/// section drops at that speed.
+pub fn steady_margins(
+    wb: Wellbore<'_>,
+    window: &FormationWindow,
+    model: &SwabModel,
+    bit_depth_m: f64,
+    v: f64,
+) -> Margins {
+    let share = PressureShare::of_sections(bit_depth_m, &model.sections_report(v));
+    let state = AnnulusState {
+        pressure_change_pa: model.pressure_pa(v),
+        ..AnnulusState::at_rest(bit_depth_m, mud_gradient_pa_m(wb))
+    };
+    window.margins(&share, &state)
 }
 
-/// The bottom-hole pressure `bhp_pa` (hydrostatic `hydrostatic_pa`) against the window at
-/// true vertical depth `tvd_m`.
-pub fn window_check(wb: Wellbore<'_>, tvd_m: f64, hydrostatic_pa: f64, bhp_pa: f64) -> WindowCheck {
-    let (lower, upper) = window_edges(wb);
-    let at = |emw: f64| emw * GRAVITY_M_S2 * tvd_m;
-    let lower_pa = lower.map(at);
-    let upper_pa = upper.map(at);
+/// The margins `moving` (and `at_rest`, the same well with the string at rest) as a
+/// [`WindowCheck`].
+pub fn window_check(moving: &Margins, at_rest: &Margins) -> WindowCheck {
+    let emw = |c: &Critical| (c.tvd_m > 0.0).then(|| c.edge_pa / (GRAVITY_M_S2 * c.tvd_m));
     WindowCheck {
-        lower_emw_kg_m3: lower,
-        lower_pressure_pa: lower_pa,
-        upper_emw_kg_m3: upper,
-        upper_pressure_pa: upper_pa,
-        margin_above_lower_pa: lower_pa.map(|lo| bhp_pa - lo),
-        margin_below_upper_pa: upper_pa.map(|hi| hi - bhp_pa),
-        verdict: verdict(bhp_pa, lower_pa, upper_pa),
-        at_rest: verdict(hydrostatic_pa, lower_pa, upper_pa),
+        lower_emw_kg_m3: moving.pore.as_ref().and_then(emw),
+        lower_pressure_pa: moving.pore.map(|c| c.edge_pa),
+        upper_emw_kg_m3: moving.fracture.as_ref().and_then(emw),
+        upper_pressure_pa: moving.fracture.map(|c| c.edge_pa),
+        margin_above_lower_pa: moving.pore.map(|c| c.margin_pa),
+        margin_below_upper_pa: moving.fracture.map(|c| c.margin_pa),
+        pore_critical_depth_m: moving.pore.map(|c| c.depth_m),
+        pore_critical_tvd_m: moving.pore.map(|c| c.tvd_m),
+        fracture_critical_depth_m: moving.fracture.map(|c| c.depth_m),
+        fracture_critical_tvd_m: moving.fracture.map(|c| c.tvd_m),
+        verdict: Verdict::of(moving),
+        at_rest: Verdict::of(at_rest),
     }
 }
 
 /// The swab model of the wellbore's string with the bit at `bit_depth_m` (the same
 /// string shortened at the top).
-fn model_at(wb: Wellbore<'_>, bit_depth_m: f64) -> SwabModel {
+pub fn model_at(wb: Wellbore<'_>, bit_depth_m: f64) -> SwabModel {
     let mut well = wb.well.clone();
     well.depth_m = bit_depth_m;
     let at = Wellbore { well: &well, ..wb };
@@ -172,6 +200,7 @@ pub fn steady_swab(
     let model = model_at(wb, depth);
     let tvd = wb.well.true_vertical_depth_m(depth);
     let dp = model.pressure_pa(speed_m_s);
+    let window = FormationWindow::of(wb.well);
     let hydrostatic = hydrostatic_pa(wb, tvd);
     let bhp = hydrostatic + dp;
     if bhp < 0.0 {
@@ -191,7 +220,10 @@ pub fn steady_swab(
         hydrostatic_pressure_pa: hydrostatic,
         bottom_hole_pressure_pa: bhp,
         equivalent_mud_weight_kg_m3: bhp / (GRAVITY_M_S2 * tvd),
-        window: window_check(wb, tvd, hydrostatic, bhp),
+        window: window_check(
+            &steady_margins(wb, &window, &model, depth, speed_m_s),
+            &steady_margins(wb, &window, &model, depth, 0.0),
+        ),
         sections: model.sections_report(speed_m_s),
     })
 }
@@ -268,39 +300,52 @@ pub enum Limit {
 pub struct EnvelopeRow {
     pub bit_depth_m: f64,
     pub true_vertical_depth_m: f64,
-    /// Pressure reduction allowed while pulling: hydrostatic - (pore + margin), Pa.
+    /// Pressure reduction allowed at rest: the least of hydrostatic - (pore + margin) over
+    /// the exposed open hole, Pa (at the shoe for a constant EMW window).
     pub swab_allowance_pa: f64,
-    /// Pressure increase allowed while running in: (fracture - margin) - hydrostatic, Pa.
+    /// Pressure increase allowed at rest: the least of (fracture - margin) - hydrostatic
+    /// over the open hole, Pa (at the hole depth for a constant EMW window).
     pub surge_allowance_pa: f64,
     pub max_pull_speed_m_s: f64,
     pub pull_limit: Limit,
+    /// Where the pulling limit is reached: the critical depth of the pore side at the
+    /// limit speed (at rest where the window is broken at rest or no speed is safe),
+    /// measured.
+    pub pull_critical_depth_m: f64,
     pub max_run_speed_m_s: f64,
     pub run_limit: Limit,
+    /// Where the running limit is reached (fracture side), measured.
+    pub run_critical_depth_m: f64,
 }
 
 /// The safe trip-speed envelope over the well.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Envelope {
-    pub pore_pressure_emw_kg_m3: f64,
-    pub fracture_pressure_emw_kg_m3: f64,
+    /// The constant EMWs of the window, when the well gives them as single values (None
+    /// for a pressure profile).
+    pub pore_pressure_emw_kg_m3: Option<f64>,
+    pub fracture_pressure_emw_kg_m3: Option<f64>,
     pub trip_margin_kg_m3: f64,
+    /// The exposed open hole the window is checked over, measured.
+    pub open_hole_top_m: f64,
+    pub open_hole_bottom_m: f64,
     pub depth_step_m: f64,
     pub rows: Vec<EnvelopeRow>,
 }
 
-/// Highest speed in (0, cap] at which `pressure(speed)` (a magnitude growing with speed)
-/// stays within `allowance`, by bisection.
-fn highest_speed(allowance: f64, pressure: impl Fn(f64) -> f64) -> (f64, Limit) {
-    if allowance <= 0.0 || pressure(1e-9) > allowance {
+/// Highest speed in (0, cap] at which `safe(speed)` holds (safety falling with speed), by
+/// bisection.
+fn highest_speed(safe: impl Fn(f64) -> bool) -> (f64, Limit) {
+    if !safe(1e-9) {
         return (0.0, Limit::NoSafeSpeed);
     }
-    if pressure(SPEED_CAP_M_S) <= allowance {
+    if safe(SPEED_CAP_M_S) {
         return (SPEED_CAP_M_S, Limit::Capped);
     }
     let (mut lo, mut hi) = (0.0, SPEED_CAP_M_S);
     while hi - lo > 1e-6 {
         let mid = 0.5 * (lo + hi);
-        if pressure(mid) <= allowance {
+        if safe(mid) {
             lo = mid;
         } else {
             hi = mid;
@@ -321,28 +366,33 @@ pub struct EnvelopeError {
 }
 
 /// The envelope at bit depths every `step_m` from the first below the BHA down to the
-/// hole depth (and at the hole depth itself). Pore and fracture pressure are taken as
-/// constant equivalent mud weights over the open interval, as the scenario gives them.
-/// Speeds are steady pipe speeds: the peak speed during a stand must stay below them.
-/// Where the hydrostatic pressure alone is outside the window, both directions are
-/// [`Limit::WindowBrokenAtRest`].
+/// hole depth (and at the hole depth itself). At each speed the annulus pressure is
+/// checked at every exposed open-hole depth, shoe to hole depth, against the window there
+/// ([`steady_margins`]): with the bit in casing the whole swab acts on the open hole below
+/// it, whose least overbalance is at the shoe. Speeds are steady pipe speeds: the peak
+/// speed during a stand must stay below them. Where the hydrostatic pressure alone is
+/// outside the window, both directions are [`Limit::WindowBrokenAtRest`].
 pub fn envelope(wb: Wellbore<'_>, step_m: f64) -> Result<Envelope, EnvelopeError> {
     let w = wb.well;
-    let pore = w.pore_pressure_emw_kg_m3.ok_or_else(|| EnvelopeError {
-        key: "well.pore_pressure",
-        reason: "missing: the trip-speed envelope needs the pore pressure".to_string(),
-    })?;
-    let fracture = w.fracture_pressure_emw_kg_m3.ok_or_else(|| EnvelopeError {
-        key: "well.fracture_pressure",
-        reason: "missing: the trip-speed envelope needs the fracture pressure".to_string(),
-    })?;
+    if !w.has_pore_pressure() {
+        return Err(EnvelopeError {
+            key: "well.pore_pressure",
+            reason: "missing: the trip-speed envelope needs the pore pressure".to_string(),
+        });
+    }
+    if !w.has_fracture_pressure() {
+        return Err(EnvelopeError {
+            key: "well.fracture_pressure",
+            reason: "missing: the trip-speed envelope needs the fracture pressure".to_string(),
+        });
+    }
     if !(step_m.is_finite() && step_m > 0.0) {
         return Err(EnvelopeError {
             key: "--step",
             reason: format!("depth step must be positive, got {step_m} m"),
         });
     }
-    let margin = w.trip_margin_kg_m3;
+    let window = FormationWindow::of(w);
     let bha = wb.bha_length_m();
     let bottom = w.hole_depth_m;
     let mut depths = Vec::new();
@@ -352,26 +402,27 @@ pub fn envelope(wb: Wellbore<'_>, step_m: f64) -> Result<Envelope, EnvelopeError
         d += step_m;
     }
     depths.push(bottom);
+    let pore = |m: &Margins| m.pore.expect("the pore edge is given");
+    let fracture = |m: &Margins| m.fracture.expect("the fracture edge is given");
     let rows = depths
         .into_iter()
         .map(|depth| {
             let model = model_at(wb, depth);
             let tvd = w.true_vertical_depth_m(depth);
-            let hydrostatic = hydrostatic_pa(wb, tvd);
-            let swab_allowance = hydrostatic - (pore + margin) * GRAVITY_M_S2 * tvd;
-            let surge_allowance = (fracture - margin) * GRAVITY_M_S2 * tvd - hydrostatic;
-            let ((pull, pull_limit), (run, run_limit)) =
-                if swab_allowance < 0.0 || surge_allowance < 0.0 {
-                    (
-                        (0.0, Limit::WindowBrokenAtRest),
-                        (0.0, Limit::WindowBrokenAtRest),
-                    )
-                } else {
-                    (
-                        highest_speed(swab_allowance, |v| -model.pressure_pa(v)),
-                        highest_speed(surge_allowance, |v| model.pressure_pa(-v)),
-                    )
-                };
+            let margins = |v: f64| steady_margins(wb, &window, &model, depth, v);
+            let rest = margins(0.0);
+            let (swab_allowance, surge_allowance) =
+                (pore(&rest).margin_pa, fracture(&rest).margin_pa);
+            let (pull, pull_limit, run, run_limit) = if swab_allowance < 0.0
+                || surge_allowance < 0.0
+            {
+                let broken = Limit::WindowBrokenAtRest;
+                (0.0, broken, 0.0, broken)
+            } else {
+                let (pull, pull_limit) = highest_speed(|v| pore(&margins(v)).margin_pa >= 0.0);
+                let (run, run_limit) = highest_speed(|v| fracture(&margins(-v)).margin_pa >= 0.0);
+                (pull, pull_limit, run, run_limit)
+            };
             EnvelopeRow {
                 bit_depth_m: depth,
                 true_vertical_depth_m: tvd,
@@ -379,15 +430,19 @@ pub fn envelope(wb: Wellbore<'_>, step_m: f64) -> Result<Envelope, EnvelopeError
                 surge_allowance_pa: surge_allowance,
                 max_pull_speed_m_s: pull,
                 pull_limit,
+                pull_critical_depth_m: pore(&margins(pull)).depth_m,
                 max_run_speed_m_s: run,
                 run_limit,
+                run_critical_depth_m: fracture(&margins(-run)).depth_m,
             }
         })
         .collect();
     Ok(Envelope {
-        pore_pressure_emw_kg_m3: pore,
-        fracture_pressure_emw_kg_m3: fracture,
-        trip_margin_kg_m3: margin,
+        pore_pressure_emw_kg_m3: w.pore_pressure_emw_kg_m3,
+        fracture_pressure_emw_kg_m3: w.fracture_pressure_emw_kg_m3,
+        trip_margin_kg_m3: w.trip_margin_kg_m3,
+        open_hole_top_m: window.top_m,
+        open_hole_bottom_m: window.bottom_m,
         depth_step_m: step_m,
         rows,
     })

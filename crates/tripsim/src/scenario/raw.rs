@@ -170,8 +170,22 @@ pub struct RawWell {
     pub pore_pressure: Option<FormationPressure>,
     /// Fracture pressure, in the same forms as the pore pressure.
     pub fracture_pressure: Option<FormationPressure>,
+    /// Pore and fracture pressure against true vertical depth (`[[well.pressure_profile]]`),
+    /// instead of `pore_pressure` and `fracture_pressure`.
+    pub pressure_profile: Option<Vec<RawPressureRow>>,
     /// Safety margin kept inside the pore-fracture window, as an equivalent mud weight.
     pub trip_margin: Option<Quantity>,
+}
+
+/// One row of `[[well.pressure_profile]]`: a true vertical depth and the pore and fracture
+/// pressure there, each an equivalent mud weight ("9.6 ppg"), a gradient ("0.5 psi/ft") or
+/// a pressure ("6500 psi").
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPressureRow {
+    pub tvd: Quantity,
+    pub pore: Quantity,
+    pub fracture: Quantity,
 }
 
 #[derive(Clone, Debug, Deserialize)]

@@ -193,11 +193,8 @@ fn trip_speed(
                 ));
             }
             for (key, given) in [
-                ("well.pore_pressure", well.pore_pressure_emw_kg_m3.is_some()),
-                (
-                    "well.fracture_pressure",
-                    well.fracture_pressure_emw_kg_m3.is_some(),
-                ),
+                ("well.pore_pressure", well.has_pore_pressure()),
+                ("well.fracture_pressure", well.has_fracture_pressure()),
             ] {
                 if !given {
                     return Err(ScenarioError::new(

@@ -2,6 +2,7 @@
 //! rate, the drilling line's work.
 
 use crate::drawworks::{dead_line_tension_n, max_equivalent_derrick_load_n};
+use crate::formation::{AnnulusState, FormationWindow, PressureShare};
 use crate::hoisting::{derrick_load, fast_line_tension};
 use crate::sim::{Extreme, Instant, Recorder, Simulator};
 use crate::GRAVITY_M_S2;
@@ -59,11 +60,18 @@ pub struct StandExtremes {
     pub min_emw: Extreme,
     pub max_emw: Extreme,
     pub peak_bit_speed: Extreme,
-    /// Least of bottom-hole pressure minus (pore + margin), and largest of it minus
-    /// (fracture - margin): a violation when the first is negative or the second
+    /// Least of annulus pressure minus (pore + margin), and largest of it minus
+    /// (fracture - margin), over the exposed open hole (shoe to hole depth;
+    /// [`crate::formation`]): a violation when the first is negative or the second
     /// positive.
     pub min_pore_margin_pa: Extreme,
     pub max_fracture_excess_pa: Extreme,
+    /// Where each was reached: measured and true vertical depth (NaN before any instant,
+    /// or without that edge).
+    pub pore_critical_depth_m: f64,
+    pub pore_critical_tvd_m: f64,
+    pub fracture_critical_depth_m: f64,
+    pub fracture_critical_tvd_m: f64,
 }
 
 impl Default for StandExtremes {
@@ -80,6 +88,10 @@ impl Default for StandExtremes {
             peak_bit_speed: Extreme::new(0.0),
             min_pore_margin_pa: Extreme::new(f64::INFINITY),
             max_fracture_excess_pa: Extreme::new(f64::NEG_INFINITY),
+            pore_critical_depth_m: f64::NAN,
+            pore_critical_tvd_m: f64::NAN,
+            fracture_critical_depth_m: f64::NAN,
+            fracture_critical_tvd_m: f64::NAN,
         }
     }
 }
@@ -110,9 +122,11 @@ pub struct TripRecorder {
     pub breakaway_after_s: f64,
     pub lines_strung: u32,
     pub block_efficiency: f64,
-    /// Pore + margin and fracture - margin as equivalent mud weights, where given.
-    pub lower_emw: Option<f64>,
-    pub upper_emw: Option<f64>,
+    /// The window over the exposed open hole, and how the bit's pressure change builds up
+    /// along the annulus of the current model (the steady share at the stand's cruise
+    /// speed: [`crate::formation`]'s rigid-column approximation).
+    pub window: FormationWindow,
+    pub share: PressureShare,
     pub cos_inclination: f64,
     /// Rows every `output_interval_s` of trip time.
     pub output_interval_s: f64,
@@ -148,8 +162,8 @@ impl TripRecorder {
         output_interval_s: f64,
         lines_strung: u32,
         block_efficiency: f64,
-        lower_emw: Option<f64>,
-        upper_emw: Option<f64>,
+        window: FormationWindow,
+        share: PressureShare,
         cos_inclination: f64,
         level_pa_per_m: f64,
         stand_length_m: f64,
@@ -169,8 +183,8 @@ impl TripRecorder {
             breakaway_after_s: f64::INFINITY,
             lines_strung,
             block_efficiency,
-            lower_emw,
-            upper_emw,
+            window,
+            share,
             cos_inclination,
             output_interval_s,
             next_row_s: 0.0,
@@ -288,12 +302,26 @@ impl Recorder for TripRecorder {
         x.min_emw.min(emw, t);
         x.max_emw.max(emw, t);
         x.peak_bit_speed.max(i.vy_m_s.abs(), t);
-        if let Some(lo) = self.lower_emw {
-            x.min_pore_margin_pa.min(bhp - lo * GRAVITY_M_S2 * tvd, t);
+        let margins = self.window.margins(
+            &self.share,
+            &AnnulusState {
+                bit_depth_m: bit_depth,
+                pressure_change_pa: dp,
+                level_drop_m: level,
+                gradient_pa_m: self.level_pa_per_m,
+            },
+        );
+        if let Some(c) = margins.pore {
+            if c.margin_pa < x.min_pore_margin_pa.value {
+                x.min_pore_margin_pa.min(c.margin_pa, t);
+                (x.pore_critical_depth_m, x.pore_critical_tvd_m) = (c.depth_m, c.tvd_m);
+            }
         }
-        if let Some(hi) = self.upper_emw {
-            x.max_fracture_excess_pa
-                .max(bhp - hi * GRAVITY_M_S2 * tvd, t);
+        if let Some(c) = margins.fracture {
+            if -c.margin_pa > x.max_fracture_excess_pa.value {
+                x.max_fracture_excess_pa.max(-c.margin_pa, t);
+                (x.fracture_critical_depth_m, x.fracture_critical_tvd_m) = (c.depth_m, c.tvd_m);
+            }
         }
         if self.breakaway_s.is_none() && t >= self.breakaway_after_s && !i.bit_stuck {
             self.breakaway_s = Some(t);

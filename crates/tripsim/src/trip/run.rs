@@ -42,6 +42,7 @@ use super::record::{StandExtremes, TripRecorder, TripTrace};
 use crate::damping::{self, MECHANISMS};
 use crate::distributed::{DistributedError, Mesh};
 use crate::drawworks::TON_MILE_J;
+use crate::formation::{FormationWindow, PressureShare};
 use crate::hoisting::{block_efficiency, Hoist, LineDrive, SpeedProfile};
 use crate::model::{builder, StringModel};
 use crate::scenario::trip::{Trip, TripDirection};
@@ -187,9 +188,19 @@ pub struct StandResult {
     pub speed_limit: &'static str,
     /// Drilling-line work of the stand (loaded and empty block), ton-miles.
     pub ton_miles: f64,
-    /// Bottom-hole pressure below pore + margin, or above fracture - margin.
+    /// The annulus pressure below pore + margin, or above fracture - margin, somewhere in
+    /// the exposed open hole (shoe to hole depth).
     pub below_pore_margin: bool,
     pub above_fracture_margin: bool,
+    /// Least margin to pore + margin over the open hole and the stand (negative: below
+    /// it), Pa, and where: measured and true vertical depth. None without a pore pressure.
+    pub min_pore_margin_pa: Option<f64>,
+    pub pore_critical_depth_m: Option<f64>,
+    pub pore_critical_tvd_m: Option<f64>,
+    /// Largest excess over fracture - margin (positive: above it), Pa, and where.
+    pub max_fracture_excess_pa: Option<f64>,
+    pub fracture_critical_depth_m: Option<f64>,
+    pub fracture_critical_tvd_m: Option<f64>,
     pub extremes: StandExtremes,
 }
 
@@ -202,6 +213,9 @@ pub struct Violation {
     pub t_s: f64,
     /// By how much, Pa.
     pub by_pa: f64,
+    /// The critical depth, where it was worst: measured and true vertical depth.
+    pub depth_m: f64,
+    pub tvd_m: f64,
 }
 
 /// The energy account of the whole trip, J.
@@ -224,6 +238,47 @@ pub struct TripEnergy {
 pub struct Worst {
     pub stand: usize,
     pub value: f64,
+}
+
+/// The stand that was worst by a window margin, and where.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct WorstMargin {
+    pub stand: usize,
+    pub value_pa: f64,
+    pub depth_m: f64,
+    pub tvd_m: f64,
+}
+
+impl WorstMargin {
+    /// The stand with the least (or, `largest`, the largest) `value`, with its depths.
+    fn of(
+        results: &[StandResult],
+        value: impl Fn(&StandResult) -> Option<(f64, f64, f64)>,
+        largest: bool,
+    ) -> Option<Self> {
+        results
+            .iter()
+            .filter_map(|r| {
+                value(r).map(|(value_pa, depth_m, tvd_m)| Self {
+                    stand: r.number,
+                    value_pa,
+                    depth_m,
+                    tvd_m,
+                })
+            })
+            .reduce(|a, b| {
+                let better = if largest {
+                    b.value_pa > a.value_pa
+                } else {
+                    b.value_pa < a.value_pa
+                };
+                if better {
+                    b
+                } else {
+                    a
+                }
+            })
+    }
 }
 
 /// Totals of a trip.
@@ -253,6 +308,11 @@ pub struct TripSummary {
     pub peak_fast_line_tension_n: f64,
     pub peak_max_equivalent_derrick_load_n: f64,
     pub violations: Vec<Violation>,
+    /// The stand with the least margin to pore + margin over the open hole, and the one
+    /// with the largest excess over fracture - margin, with the critical depths (None
+    /// without that edge).
+    pub min_pore_margin: Option<WorstMargin>,
+    pub max_fracture_excess: Option<WorstMargin>,
     pub energy: TripEnergy,
     pub steps: u64,
     pub node_steps: f64,
@@ -785,19 +845,14 @@ impl<'a> Driver<'a> {
         let ls = trip.stand_length_m;
         let e = block_efficiency(s.rig.line.sheave_efficiency, s.rig.line.lines_strung);
         let well = &s.well;
-        let lower = well
-            .pore_pressure_emw_kg_m3
-            .map(|p| p + well.trip_margin_kg_m3);
-        let upper = well
-            .fracture_pressure_emw_kg_m3
-            .map(|f| f - well.trip_margin_kg_m3);
         let cos_i = well.inclination_rad.cos();
+        let first_speed = p.stands.first().map_or(0.0, |sp| sp.cruise_speed_m_s);
         let rec = TripRecorder::new(
             trip.output_interval_s,
             s.rig.line.lines_strung,
             e,
-            lower,
-            upper,
+            FormationWindow::of(well),
+            pressure_share(s, trip.from_m, trip.direction.sign() * first_speed),
             cos_i,
             s.mud.density_kg_m3 * g * cos_i,
             ls,
@@ -849,6 +904,14 @@ impl<'a> Driver<'a> {
         }
     }
 
+    /// The share of the bit's pressure change along the annulus of the current model: the
+    /// steady model's at `cruise_speed_m_s` in the trip's direction ([`pressure_share`]).
+    fn set_share(&mut self, cruise_speed_m_s: f64) {
+        let depth = self.sim.model().bit_depth_m();
+        let v = self.trip.direction.sign() * cruise_speed_m_s;
+        self.rec.share = pressure_share(self.s, depth, v);
+    }
+
     /// The gel strength after a rest of `rest_s`, Pa.
     fn gel_after(&self, rest_s: f64) -> f64 {
         match self.s.mud.gel_ageing {
@@ -869,6 +932,7 @@ impl<'a> Driver<'a> {
     ) -> Result<StandResult, TripError> {
         self.stand = k + 1;
         self.rec.start_stand(sp.number as u32);
+        self.set_share(sp.cruise_speed_m_s);
         let work_before_j = self.rec.line_work_j;
         if self.trip.direction == TripDirection::In {
             // The connection: make-up of this stand; the empty block rises one stand.
@@ -894,6 +958,7 @@ impl<'a> Driver<'a> {
         }
         if self.trip.direction == TripDirection::In {
             self.join_stand(k, crown, gel_pa)?;
+            self.set_share(sp.cruise_speed_m_s);
         }
         let motion = self.stand_motion(k, sp, crown)?;
         // Set the slips.
@@ -1041,6 +1106,7 @@ impl<'a> Driver<'a> {
         let state = carry(&self.sim, &model, leaves, false);
         let f = self.line_force();
         self.switch(model, &state)?;
+        self.set_share(sp.cruise_speed_m_s);
         let x = self.sim.displacements_m()[0];
         let drive = line_drive(s, self.sim.model(), crown_set, x, f);
         let profile = SpeedProfile::new(0.0, 1.0, 0.0, 0.0, 0.0);
@@ -1105,9 +1171,37 @@ impl<'a> Driver<'a> {
             ton_miles: stand_work / TON_MILE_J,
             below_pore_margin: x.min_pore_margin_pa.value < 0.0,
             above_fracture_margin: x.max_fracture_excess_pa.value > 0.0,
+            min_pore_margin_pa: x
+                .min_pore_margin_pa
+                .value
+                .is_finite()
+                .then_some(x.min_pore_margin_pa.value),
+            pore_critical_depth_m: finite(x.pore_critical_depth_m),
+            pore_critical_tvd_m: finite(x.pore_critical_tvd_m),
+            max_fracture_excess_pa: x
+                .max_fracture_excess_pa
+                .value
+                .is_finite()
+                .then_some(x.max_fracture_excess_pa.value),
+            fracture_critical_depth_m: finite(x.fracture_critical_depth_m),
+            fracture_critical_tvd_m: finite(x.fracture_critical_tvd_m),
             extremes: x,
         }
     }
+}
+
+/// How the bit's dynamic pressure change (friction, gel, inertia) is spread along the
+/// annulus with the bit at `bit_depth_m`: in proportion to the cumulative section drops of
+/// the steady model at pipe speed `v` (up positive). A rigid-column approximation
+/// ([`crate::formation`]); built once per model, not per step.
+fn pressure_share(s: &Scenario, bit_depth_m: f64, v: f64) -> PressureShare {
+    let model = crate::trip_speeds::model_at(s.wellbore(), bit_depth_m);
+    PressureShare::of_sections(bit_depth_m, &model.sections_report(v))
+}
+
+/// A tracked value, None while unset (NaN or infinite).
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
 }
 
 fn worst(results: &[StandResult], key: impl Fn(&StandResult) -> f64, largest: bool) -> Worst {
@@ -1141,6 +1235,8 @@ fn summarize(p: &TripPlan, results: &[StandResult], d: &Driver, total_time_s: f6
                 kind: "below pore + margin",
                 t_s: x.min_pore_margin_pa.t_s,
                 by_pa: -x.min_pore_margin_pa.value,
+                depth_m: x.pore_critical_depth_m,
+                tvd_m: x.pore_critical_tvd_m,
             });
         }
         if r.above_fracture_margin {
@@ -1149,6 +1245,8 @@ fn summarize(p: &TripPlan, results: &[StandResult], d: &Driver, total_time_s: f6
                 kind: "above fracture - margin",
                 t_s: x.max_fracture_excess_pa.t_s,
                 by_pa: x.max_fracture_excess_pa.value,
+                depth_m: x.fracture_critical_depth_m,
+                tvd_m: x.fracture_critical_tvd_m,
             });
         }
     }
@@ -1182,6 +1280,28 @@ fn summarize(p: &TripPlan, results: &[StandResult], d: &Driver, total_time_s: f6
             .map(|r| r.peak_max_equivalent_derrick_load_n)
             .fold(0.0, f64::max),
         violations,
+        min_pore_margin: WorstMargin::of(
+            results,
+            |r| {
+                Some((
+                    r.min_pore_margin_pa?,
+                    r.pore_critical_depth_m?,
+                    r.pore_critical_tvd_m?,
+                ))
+            },
+            false,
+        ),
+        max_fracture_excess: WorstMargin::of(
+            results,
+            |r| {
+                Some((
+                    r.max_fracture_excess_pa?,
+                    r.fracture_critical_depth_m?,
+                    r.fracture_critical_tvd_m?,
+                ))
+            },
+            true,
+        ),
         energy: d.energy,
         steps: d.steps,
         node_steps: d.node_steps,

@@ -44,6 +44,135 @@ fn formation_emw(key: &str, q: &FormationPressure) -> Result<f64, ScenarioError>
     positive(key, finite(key, emw)?, "equivalent mud weight")
 }
 
+/// A pressure of a profile row at true vertical depth `tvd_m`, Pa: an equivalent mud
+/// weight (p = EMW g TVD; a bare number is one, in kg/m3), a gradient (p = gradient TVD)
+/// or a pressure, told apart by the unit.
+fn row_pressure(key: &str, q: &Quantity, tvd_m: f64) -> Result<f64, ScenarioError> {
+    let g = crate::GRAVITY_M_S2;
+    let p = match q {
+        Quantity::Number(v) => finite(key, *v)? * g * tvd_m,
+        Quantity::Text(t) => {
+            if let Ok(emw) = parse_quantity(t, Dimension::Density) {
+                emw * g * tvd_m
+            } else if let Ok(grad) = parse_quantity(t, Dimension::PressureGradient) {
+                grad * tvd_m
+            } else {
+                match parse_quantity(t, Dimension::Pressure) {
+                    Ok(p) => p,
+                    Err(_) => {
+                        return Err(ScenarioError::new(
+                            key,
+                            format!(
+                                "got \"{}\": expected an equivalent mud weight (\"9.6 ppg\"), a \
+                                 pressure gradient (\"0.5 psi/ft\") or a pressure (\"6500 psi\")",
+                                t.trim()
+                            ),
+                        ))
+                    }
+                }
+            }
+        }
+    };
+    let p = finite(key, p)?;
+    if p < 0.0 {
+        return Err(ScenarioError::new(
+            key,
+            format!(
+                "pressure must not be negative, got {} ({} Pa at {} m TVD)",
+                shown(q),
+                num(p),
+                num(tvd_m)
+            ),
+        ));
+    }
+    Ok(p)
+}
+
+/// A raw value as written, for messages.
+fn shown(q: &Quantity) -> String {
+    match q {
+        Quantity::Number(v) => num(*v),
+        Quantity::Text(t) => format!("\"{}\"", t.trim()),
+    }
+}
+
+/// `[[well.pressure_profile]]`: rows increasing in TVD, covering the exposed open hole
+/// (the shoe's TVD to the hole's), pore below fracture at every row.
+fn validate_profile(
+    rows: &[RawPressureRow],
+    shoe_tvd_m: f64,
+    hole_tvd_m: f64,
+) -> Result<Vec<crate::formation::PressureRow>, ScenarioError> {
+    let key = "well.pressure_profile";
+    if rows.is_empty() {
+        return Err(ScenarioError::new(
+            key,
+            "no rows: give at least one `[[well.pressure_profile]]` row, or leave it out",
+        ));
+    }
+    let mut out: Vec<crate::formation::PressureRow> = Vec::with_capacity(rows.len());
+    for (i, r) in rows.iter().enumerate() {
+        let k = |f: &str| format!("{key}[{i}].{f}");
+        let tkey = k("tvd");
+        let tvd_m = non_negative(
+            &tkey,
+            si(&tkey, &r.tvd, Dimension::Length)?,
+            "true vertical depth",
+        )?;
+        if let Some(prev) = out.last() {
+            if tvd_m <= prev.tvd_m {
+                return Err(ScenarioError::new(
+                    tkey,
+                    format!(
+                        "rows must increase in true vertical depth: got {} ({} m) after {} m",
+                        shown(&r.tvd),
+                        num(tvd_m),
+                        num(prev.tvd_m)
+                    ),
+                ));
+            }
+        }
+        let pore_pa = row_pressure(&k("pore"), &r.pore, tvd_m)?;
+        let fracture_pa = row_pressure(&k("fracture"), &r.fracture, tvd_m)?;
+        if fracture_pa <= pore_pa {
+            return Err(ScenarioError::new(
+                k("fracture"),
+                format!(
+                    "fracture pressure {} ({} Pa) must exceed the pore pressure {} ({} Pa) at \
+                     {} m TVD",
+                    shown(&r.fracture),
+                    num(fracture_pa),
+                    shown(&r.pore),
+                    num(pore_pa),
+                    num(tvd_m)
+                ),
+            ));
+        }
+        out.push(crate::formation::PressureRow {
+            tvd_m,
+            pore_pa,
+            fracture_pa,
+        });
+    }
+    // Round-off of the shoe's and the hole's TVD (MD cos I) is not a gap.
+    let tol = 1e-9 * hole_tvd_m.max(1.0);
+    let (first, last) = (out[0].tvd_m, out[out.len() - 1].tvd_m);
+    if first > shoe_tvd_m + tol || last < hole_tvd_m - tol {
+        return Err(ScenarioError::new(
+            key,
+            format!(
+                "the rows cover {} to {} m TVD but must cover the exposed open hole, from the \
+                 casing shoe at {} m TVD to the hole depth at {} m TVD",
+                num(first),
+                num(last),
+                num(shoe_tvd_m),
+                num(hole_tvd_m)
+            ),
+        ));
+    }
+    Ok(out)
+}
+
 /// The `[well]` table.
 pub(super) fn validate_well(w: &RawWell) -> Result<Well, ScenarioError> {
     let hole_depth_m = positive(
@@ -136,6 +265,27 @@ pub(super) fn validate_well(w: &RawWell) -> Result<Well, ScenarioError> {
             ));
         }
     }
+    let pressure_profile = match &w.pressure_profile {
+        None => Vec::new(),
+        Some(rows) => {
+            for (given, key) in [
+                (w.pore_pressure.is_some(), "well.pore_pressure"),
+                (w.fracture_pressure.is_some(), "well.fracture_pressure"),
+            ] {
+                if given {
+                    return Err(ScenarioError::new(
+                        "well.pressure_profile",
+                        format!(
+                            "given together with `{key}`: give the pore and fracture pressure \
+                             either as the profile or as single values, not both"
+                        ),
+                    ));
+                }
+            }
+            let cos_i = inclination_rad.cos();
+            validate_profile(rows, casing_shoe_depth_m * cos_i, hole_depth_m * cos_i)?
+        }
+    };
     let trip_margin_kg_m3 = non_negative(
         "well.trip_margin",
         opt_si("well.trip_margin", &w.trip_margin, Dimension::Density, 0.0)?,
@@ -150,6 +300,7 @@ pub(super) fn validate_well(w: &RawWell) -> Result<Well, ScenarioError> {
         inclination_rad,
         pore_pressure_emw_kg_m3,
         fracture_pressure_emw_kg_m3,
+        pressure_profile,
         trip_margin_kg_m3,
     })
 }
