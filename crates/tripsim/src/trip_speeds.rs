@@ -462,6 +462,10 @@ mod tests {
         steady_swab(s.wellbore(), v, 1.0).unwrap()
     }
 
+    fn swab_at(s: &Scenario, v: f64) -> SteadySwab {
+        swab(s, v)
+    }
+
     #[test]
     fn zero_speed_gives_zero_swab_and_signs_follow_the_direction() {
         let s = paper();
@@ -478,31 +482,68 @@ mod tests {
         );
     }
 
-    /// At each row's limit the bottom-hole pressure sits on the window's edge.
+    /// At each row's limit the annulus pressure touches the window's edge somewhere in
+    /// the open hole: the least margin is >= 0 at the limit speed and < 0 just above it.
     #[test]
     fn envelope_speeds_put_the_pressure_on_the_window_edge() {
         let s = paper();
         let env = envelope(s.wellbore(), 300.0).unwrap();
         assert_eq!(env.rows.last().unwrap().bit_depth_m, 4500.0);
         assert!(env.rows[0].bit_depth_m > s.bha_length_m());
+        let window = FormationWindow::of(&s.well);
         for r in &env.rows {
             let model = model_at(s.wellbore(), r.bit_depth_m);
+            let m = |v: f64| steady_margins(s.wellbore(), &window, &model, r.bit_depth_m, v);
             if r.pull_limit == Limit::Found {
-                let p = -model.pressure_pa(r.max_pull_speed_m_s);
-                assert!(
-                    p <= r.swab_allowance_pa && p > 0.999 * r.swab_allowance_pa,
-                    "{r:?}"
-                );
-                assert!(-model.pressure_pa(r.max_pull_speed_m_s + 1e-5) > r.swab_allowance_pa);
+                let at = m(r.max_pull_speed_m_s).pore.unwrap();
+                assert!(at.margin_pa >= 0.0 && at.margin_pa < 1e3, "{r:?} {at:?}");
+                assert_eq!(at.depth_m, r.pull_critical_depth_m);
+                assert!(m(r.max_pull_speed_m_s + 1e-5).pore.unwrap().margin_pa < 0.0);
             }
             if r.run_limit == Limit::Found {
-                let p = model.pressure_pa(-r.max_run_speed_m_s);
-                assert!(
-                    p <= r.surge_allowance_pa && p > 0.999 * r.surge_allowance_pa,
-                    "{r:?}"
-                );
+                let at = m(-r.max_run_speed_m_s).fracture.unwrap();
+                assert!(at.margin_pa >= 0.0 && at.margin_pa < 1e3, "{r:?} {at:?}");
+                assert!(m(-r.max_run_speed_m_s - 1e-5).fracture.unwrap().margin_pa < 0.0);
             }
         }
+    }
+
+    /// With the bit at 1000 m inside the 3000 m shoe the open hole below the shoe takes
+    /// the whole swab, and its least overbalance is at the shoe: by hand (1 ppg =
+    /// 119.826427 kg/m3) (1260 - 9.9 x 119.826427) = 73.71837 kg/m3 x 9.80665 x 3000 m x
+    /// cos 5 deg = 2 160 538 Pa. The pulling limit is the speed whose swab is that (the
+    /// check at the bit allowed only 720 179 Pa, 1000 m x cos 5 deg of the same
+    /// gradient).
+    #[test]
+    fn bit_in_casing_pulling_limit_is_set_at_the_shoe() {
+        let mut s = paper();
+        s.well.depth_m = 1000.0;
+        let allowance = 2_160_537.8;
+        let env = envelope(s.wellbore(), 1000.0).unwrap();
+        let r = &env.rows[0];
+        assert_eq!(r.bit_depth_m, 1000.0);
+        assert!((r.swab_allowance_pa - allowance).abs() < 0.5, "{r:?}");
+        assert_eq!(r.pull_limit, Limit::Found);
+        assert_eq!(r.pull_critical_depth_m, 3000.0);
+        let model = model_at(s.wellbore(), 1000.0);
+        let swab = -model.pressure_pa(r.max_pull_speed_m_s);
+        assert!(swab <= allowance && swab > 0.999 * allowance, "{swab}");
+        // The steady swab at a speed between the old and the new limit: inside the window,
+        // with its least pore margin at the shoe, the hydrostatic overbalance there less
+        // the whole swab.
+        let v = 0.9 * r.max_pull_speed_m_s;
+        let out = swab_at(&s, v);
+        assert_eq!(out.window.verdict, Verdict::Inside);
+        assert_eq!(out.window.pore_critical_depth_m, Some(3000.0));
+        let left = out.window.margin_above_lower_pa.unwrap();
+        assert!(
+            (left - (allowance + out.pressure_change_pa)).abs() < 0.5,
+            "{left}"
+        );
+        // At the bit (not exposed) the pressure is below the pore + margin of its depth:
+        // the check at the bit would have failed this speed.
+        let at_bit = 9.9 * crate::units::PPG_KG_M3 * GRAVITY_M_S2 * out.true_vertical_depth_m;
+        assert!(out.bottom_hole_pressure_pa < at_bit);
     }
 
     /// The window open at rest but only just: the mud's yield stress alone breaks it.
@@ -586,22 +627,43 @@ mod tests {
         assert!(steady_swab(s.wellbore(), 0.3, 0.9).is_err());
     }
 
-    /// Window edges at the bit: pore + margin and fracture - margin times g TVD; the
-    /// margins left are the differences to the bottom-hole pressure.
+    /// The window over the open hole of the paper case (bit on bottom at 4500 m, shoe at
+    /// 3000 m): a 0.5 m/s swab grows by less per metre than the 0.6 ppg overbalance, so the
+    /// least pore margin is at the shoe, the hydrostatic overbalance there less the swab
+    /// built up above it (the report's sections above 3000 m); the fracture side too is
+    /// least at the shoe. Fast enough, the swab breaks the window; a fast surge the
+    /// fracture side.
     #[test]
     fn window_check_of_the_paper_case() {
         let s = paper();
         let r = swab(&s, 0.5);
         let w = &r.window;
         let g = GRAVITY_M_S2;
-        let tvd = 4500.0 * 5f64.to_radians().cos();
         let ppg = crate::units::PPG_KG_M3;
-        let lower = (9.6 + 0.3) * ppg * g * tvd;
-        let upper = (14.5 - 0.3) * ppg * g * tvd;
+        let tvd_shoe = 3000.0 * 5f64.to_radians().cos();
+        let lower = (9.6 + 0.3) * ppg * g * tvd_shoe;
+        let upper = (14.5 - 0.3) * ppg * g * tvd_shoe;
+        let hydrostatic = s.mud.density_kg_m3 * g * tvd_shoe;
+        let above_shoe: f64 = r
+            .sections
+            .iter()
+            .filter(|x| x.top_m + x.length_m <= 3000.0)
+            .map(|x| x.pressure_change_pa)
+            .sum();
+        assert!(above_shoe < 0.0 && above_shoe > r.pressure_change_pa);
+        assert_eq!(w.pore_critical_depth_m, Some(3000.0));
+        assert_eq!(w.fracture_critical_depth_m, Some(3000.0));
         assert!((w.lower_pressure_pa.unwrap() / lower - 1.0).abs() < 1e-12);
         assert!((w.upper_pressure_pa.unwrap() / upper - 1.0).abs() < 1e-12);
+        let left = w.margin_above_lower_pa.unwrap();
         assert!(
-            (w.margin_above_lower_pa.unwrap() - (r.bottom_hole_pressure_pa - lower)).abs() < 1e-6
+            (left - (hydrostatic + above_shoe - lower)).abs() < 1e-3,
+            "{left}"
+        );
+        let right = w.margin_below_upper_pa.unwrap();
+        assert!(
+            (right - (upper - hydrostatic - above_shoe)).abs() < 1e-3,
+            "{right}"
         );
         assert_eq!(w.verdict, Verdict::Inside);
         assert_eq!(w.at_rest, Verdict::Inside);
