@@ -304,3 +304,146 @@ pub(super) fn validate_well(w: &RawWell) -> Result<Well, ScenarioError> {
         trip_margin_kg_m3,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::scenario::Scenario;
+    use crate::units::{PPG_KG_M3, PSI_PA};
+
+    const PAPER: &str = include_str!("../../../../../examples/paper-4500m.toml");
+
+    /// The paper case with its single pore and fracture values replaced by `rows`.
+    fn with_profile(rows: &str) -> Result<Scenario, crate::scenario::ScenarioError> {
+        let text: String = PAPER
+            .lines()
+            .filter(|l| !l.starts_with("pore_pressure") && !l.starts_with("fracture_pressure"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        Scenario::from_toml_str(&format!("{text}\n{rows}"))
+    }
+
+    /// Each of the three forms of a row value: an EMW (p = EMW g TVD), a gradient
+    /// (p = gradient TVD) and a pressure. By hand: 9.6 ppg at 2900 m = 9.6 x 119.826427 x
+    /// 9.80665 x 2900 = 32 714 668 Pa; 0.75 psi/ft at 2900 m = 0.75 x 6894.757 / 0.3048 x
+    /// 2900 = 49 199 794 Pa (16 965 Pa/m, psi = 6894.7573 Pa); 8000 psi = 55 158 056 Pa.
+    #[test]
+    fn profile_rows_in_each_form() {
+        let s = with_profile(
+            "[[well.pressure_profile]]\ntvd = \"2900 m\"\npore = \"9.6 ppg\"\nfracture = \"0.75 psi/ft\"\n\
+             [[well.pressure_profile]]\ntvd = \"4490 m\"\npore = \"7000 psi\"\nfracture = \"8000 psi\"\n",
+        )
+        .unwrap();
+        let rows = &s.well.pressure_profile;
+        assert_eq!(rows.len(), 2);
+        assert_eq!(s.well.pore_pressure_emw_kg_m3, None);
+        assert!(s.well.has_pore_pressure() && s.well.has_fracture_pressure());
+        let emw = 9.6 * PPG_KG_M3 * crate::GRAVITY_M_S2 * 2900.0;
+        assert!((rows[0].pore_pa - emw).abs() < 1e-6 && (emw - 32_714_668.0).abs() < 1.0);
+        let grad = 0.75 * PSI_PA / 0.3048 * 2900.0;
+        assert!(
+            (rows[0].fracture_pa - grad).abs() < 1e-6,
+            "{}",
+            rows[0].fracture_pa
+        );
+        assert!((grad - 49_199_794.0).abs() < 1.0);
+        assert!((rows[1].fracture_pa - 8000.0 * PSI_PA).abs() < 1e-6);
+    }
+
+    /// A profile equal to the constant window gives the same verdict and margins.
+    #[test]
+    fn a_profile_of_the_constant_emws_is_the_constant_window() {
+        let g = crate::GRAVITY_M_S2;
+        let row = |tvd: f64| {
+            format!(
+                "[[well.pressure_profile]]\ntvd = {tvd}\npore = {}\nfracture = {}\n",
+                9.6 * PPG_KG_M3 * g * tvd,
+                14.5 * PPG_KG_M3 * g * tvd
+            )
+        };
+        // Bare numbers are EMWs in kg/m3; these rows give pressures, so write them with
+        // their unit.
+        let rows = format!("{}{}", row(2000.0), row(4490.0));
+        let rows = rows
+            .lines()
+            .map(|l| {
+                if let Some(v) = l.strip_prefix("pore = ") {
+                    format!("pore = \"{v} Pa\"")
+                } else if let Some(v) = l.strip_prefix("fracture = ") {
+                    format!("fracture = \"{v} Pa\"")
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        let profile = with_profile(&rows).unwrap();
+        let constant = Scenario::from_toml_str(PAPER).unwrap();
+        let a = crate::trip_speeds::steady_swab(profile.wellbore(), 0.8, 1.0).unwrap();
+        let b = crate::trip_speeds::steady_swab(constant.wellbore(), 0.8, 1.0).unwrap();
+        assert_eq!(a.window.verdict, b.window.verdict);
+        assert_eq!(
+            a.window.pore_critical_depth_m,
+            b.window.pore_critical_depth_m
+        );
+        let (ma, mb) = (
+            a.window.margin_above_lower_pa.unwrap(),
+            b.window.margin_above_lower_pa.unwrap(),
+        );
+        assert!((ma - mb).abs() < 1e-6 * mb.abs(), "{ma} {mb}");
+    }
+
+    /// Bad profiles name the key and the value as written.
+    #[test]
+    fn bad_profiles_are_refused_naming_the_row() {
+        let two = |a: &str, b: &str| {
+            format!("[[well.pressure_profile]]\n{a}\n[[well.pressure_profile]]\n{b}\n")
+        };
+        let ok0 = "tvd = \"2900 m\"\npore = \"9.6 ppg\"\nfracture = \"14 ppg\"";
+        // Not increasing.
+        let e = with_profile(&two(
+            ok0,
+            "tvd = \"2900 m\"\npore = \"9.6 ppg\"\nfracture = \"14 ppg\"",
+        ))
+        .unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile[1].tvd");
+        assert!(e.reason.contains("\"2900 m\""), "{e}");
+        // Pore above fracture.
+        let e = with_profile(&two(
+            ok0,
+            "tvd = \"4490 m\"\npore = \"9000 psi\"\nfracture = \"8000 psi\"",
+        ))
+        .unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile[1].fracture");
+        assert!(
+            e.reason.contains("\"8000 psi\"") && e.reason.contains("\"9000 psi\""),
+            "{e}"
+        );
+        // Not a pressure.
+        let e = with_profile(&two(
+            ok0,
+            "tvd = \"4490 m\"\npore = \"3 m/s\"\nfracture = \"14 ppg\"",
+        ))
+        .unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile[1].pore");
+        assert!(e.reason.contains("\"3 m/s\""), "{e}");
+        // Not covering the open hole: the hole's TVD is 4500 cos 5 deg = 4482.9 m.
+        let e = with_profile(&two(
+            ok0,
+            "tvd = \"4000 m\"\npore = \"9.6 ppg\"\nfracture = \"14 ppg\"",
+        ))
+        .unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile");
+        assert!(e.reason.contains("4483"), "{e}");
+        // Together with a single value.
+        let text = format!(
+            "{PAPER}\n{}",
+            two(
+                ok0,
+                "tvd = \"4490 m\"\npore = \"9.6 ppg\"\nfracture = \"14 ppg\""
+            )
+        );
+        let e = Scenario::from_toml_str(&text).unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile");
+        assert!(e.reason.contains("well.pore_pressure"), "{e}");
+    }
+}
