@@ -681,3 +681,52 @@ fn friction_locks_in_a_bounded_stretch() {
     eprintln!("largest locked-in offset {largest:.4} m");
     assert!(largest > 0.01, "largest offset {largest} m");
 }
+
+/// The window belongs to the open hole below the shoe (1300 m), not to the bit. Three
+/// stands out from 1330 m, the hole filled continuously (no level drop): once the bit is
+/// inside the casing the least pore margin is at the shoe, and it is the shoe's
+/// hydrostatic overbalance less the stand's largest swab at the bit (all of it acts
+/// below the bit). By hand: (1200 - 8.6 x 119.826427) = 169.4927 kg/m3 x 9.80665 x
+/// 1300 m x cos 5 deg = 2 152 580 Pa.
+#[test]
+fn window_is_checked_at_the_shoe_with_the_bit_in_casing() {
+    let text = base(
+        5.0,
+        &trip_table(
+            "out",
+            "1330 m",
+            3,
+            "0.8 m/s",
+            "fill_every = \"continuous\"",
+        ),
+    )
+    .replace(
+        "hole_diameter = \"8.5 in\"\n",
+        "hole_diameter = \"8.5 in\"\ncasing_inner_diameter = \"8.835 in\"\ncasing_shoe_depth = \"1300 m\"\n",
+    );
+    let r = trip(&scenario(&text));
+    let overbalance_at_shoe = 2_152_580.1;
+    let last = r.stands.last().unwrap();
+    assert!(last.bit_start_m < 1300.0, "{}", last.bit_start_m);
+    assert_eq!(last.pore_critical_depth_m, Some(1300.0));
+    let tvd = last.pore_critical_tvd_m.unwrap();
+    assert!((tvd - 1300.0 * 5f64.to_radians().cos()).abs() < 1e-9);
+    let margin = last.min_pore_margin_pa.unwrap();
+    assert!(
+        (margin - (overbalance_at_shoe - last.max_swab_pa)).abs() < 1.0,
+        "{margin} vs {} - {}",
+        overbalance_at_shoe,
+        last.max_swab_pa
+    );
+    // The fracture side, least at the shoe too with the bit above it.
+    assert_eq!(last.fracture_critical_depth_m, Some(1300.0));
+    // The summary's least margin is one of the stands', with its depth.
+    let worst = r.summary.min_pore_margin.unwrap();
+    let least = r
+        .stands
+        .iter()
+        .map(|s| s.min_pore_margin_pa.unwrap())
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(worst.value_pa, least);
+    assert!(worst.depth_m >= 1300.0 && worst.depth_m <= 1500.0);
+}
