@@ -430,7 +430,7 @@ mod tests {
         // shoe too ((14.2 - 10.5) ppg g cos I 3000 m + 0.5 MPa, the swab helping).
         let frac = m.fracture.unwrap();
         assert_eq!(frac.depth_m, 3000.0);
-        let by_hand = 3.7 * PPG_KG_M3 * GRAVITY_M_S2 * 2988.584_094 + 0.5e6;
+        let by_hand = 3.7 * PPG_KG_M3 * GRAVITY_M_S2 * 2_988.584_094 + 0.5e6;
         assert!((frac.margin_pa - by_hand).abs() < 1.0, "{frac:?} {by_hand}");
     }
 
