@@ -210,6 +210,8 @@ pub fn write_envelope(out: &Target, env: &tripsim::trip_speeds::Envelope) -> Res
             "pull_limit",
             "max_run_speed_m_s",
             "run_limit",
+            "pull_critical_depth_m",
+            "run_critical_depth_m",
         ])?;
         let limit = |l: tripsim::trip_speeds::Limit| crate::report::serde_name(&l);
         for r in &env.rows {
@@ -222,6 +224,8 @@ pub fn write_envelope(out: &Target, env: &tripsim::trip_speeds::Envelope) -> Res
                 limit(r.pull_limit),
                 number(r.max_run_speed_m_s),
                 limit(r.run_limit),
+                number(r.pull_critical_depth_m),
+                number(r.run_critical_depth_m),
             ])?;
         }
         w.flush()?;

@@ -385,7 +385,7 @@ fn trip_speed_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Result
             Style::Line,
         ),
     ];
-    if well.pore_pressure_emw_kg_m3.is_some() && well.fracture_pressure_emw_kg_m3.is_some() {
+    if well.has_pore_pressure() && well.has_fracture_pressure() {
         let env = tripsim::trip_speeds::envelope(s.wellbore(), 30.0)
             .map_err(|e| anyhow!("envelope: {e}"))?;
         let pts: Vec<(f64, f64)> = env
