@@ -16,8 +16,9 @@
 //!   trace.csv and 163 bytes of memory per row;
 //! - distributed `run`: 451 nodes x 12 000 steps in 0.92 s, 2251 nodes x 13 000 steps in
 //!   2.9 s: about 1.2e-7 s per node step;
-//! - `envelope`: 435 001 points in 14.9 s and 76 MB: about 34 us, 123 bytes of
-//!   envelope.csv and 170 bytes of memory per point.
+//! - `envelope`, the window checked over the open hole at every speed of the search:
+//!   435 001 points in 31.9 s and 94 MB: about 73 us, 140 bytes of envelope.csv and 215
+//!   bytes of memory per point.
 //!
 //! A debug build is 10-30 times slower; the estimates are for the release build.
 
@@ -40,7 +41,7 @@ pub const SECONDS_PER_SIMULATED_SECOND: f64 = 5e-6;
 /// Seconds per node and time step of the distributed model.
 pub const SECONDS_PER_NODE_STEP: f64 = 1.2e-7;
 /// Seconds per bit depth of the trip-speed envelope.
-pub const SECONDS_PER_ENVELOPE_POINT: f64 = 34e-6;
+pub const SECONDS_PER_ENVELOPE_POINT: f64 = 73e-6;
 /// Bytes of trace.csv per output row (21 columns).
 pub const TRACE_BYTES_PER_ROW: f64 = 300.0;
 /// Bytes of memory per output row (21 values of 8 bytes).
@@ -48,9 +49,9 @@ pub const MEMORY_BYTES_PER_ROW: f64 = 170.0;
 /// Bytes of string_force.csv per element force.
 pub const FORCE_BYTES_PER_VALUE: f64 = 20.0;
 /// Bytes of envelope.csv per bit depth.
-pub const ENVELOPE_BYTES_PER_POINT: f64 = 125.0;
+pub const ENVELOPE_BYTES_PER_POINT: f64 = 140.0;
 /// Bytes of memory per bit depth of the envelope.
-pub const MEMORY_BYTES_PER_ENVELOPE_POINT: f64 = 170.0;
+pub const MEMORY_BYTES_PER_ENVELOPE_POINT: f64 = 215.0;
 
 /// The estimate of one command's work.
 #[derive(Clone, Debug, PartialEq)]
@@ -360,8 +361,9 @@ mod tests {
     fn a_tiny_envelope_step_is_named() {
         let w = envelope(scenario(&[]).wellbore(), 1e-9);
         let e = w.excess().expect("past the bound");
-        // (4500 - 150) m / 1e-9 m = 4.35e12 depths: 4.7 years, 540 TB of output.
-        assert!(e.starts_with("--step: 1e-9 m would take about 4.35e12 bit depths: about 4.7 years, 540 TB of output"), "{e}");
+        // (4500 - 150) m / 1e-9 m = 4.35e12 depths: x 73 us = 3.18e8 s = 10 years,
+        // x 140 B = 610 TB of output.
+        assert!(e.starts_with("--step: 1e-9 m would take about 4.35e12 bit depths: about 10 years, 610 TB of output"), "{e}");
     }
 
     #[test]
