@@ -12,7 +12,7 @@ use tripsim::trip::{TripRun, TripTrace};
 /// Columns of stands.csv, in order. `*hook_load_N` is the true hook load (the line's
 /// force on the travelling equipment); `*weight_indicator_N` what the driller's weight
 /// indicator shows (the dead line's tension x lines strung, with the sheaves' friction).
-pub const STAND_COLUMNS: [&str; 33] = [
+pub const STAND_COLUMNS: [&str; 39] = [
     "stand",
     "bit_start_m",
     "bit_end_m",
@@ -46,6 +46,12 @@ pub const STAND_COLUMNS: [&str; 33] = [
     "speed_limit",
     "ton_miles",
     "window",
+    "min_pore_margin_Pa",
+    "pore_critical_depth_m",
+    "pore_critical_tvd_m",
+    "max_fracture_excess_Pa",
+    "fracture_critical_depth_m",
+    "fracture_critical_tvd_m",
 ];
 
 /// Columns of a trip's trace.csv, in order (`hook_load_N` true, `weight_indicator_N` as the
@@ -175,6 +181,12 @@ fn write_stands(path: &Path, run: &TripRun) -> Result<()> {
             r.speed_limit.to_string(),
             number(r.ton_miles),
             window.to_string(),
+            opt(r.min_pore_margin_pa),
+            opt(r.pore_critical_depth_m),
+            opt(r.pore_critical_tvd_m),
+            opt(r.max_fracture_excess_pa),
+            opt(r.fracture_critical_depth_m),
+            opt(r.fracture_critical_tvd_m),
         ])?;
     }
     w.flush()?;
@@ -343,6 +355,24 @@ fn table(name: &str, run: &TripRun, elapsed: std::time::Duration) -> String {
             "{:.1} / {:.1} kg/m3 (stands {} / {})",
             s.min_emw.value, s.max_emw.value, s.min_emw.stand, s.max_emw.stand
         ),
+    );
+    let worst = |w: &Option<tripsim::trip::run::WorstMargin>| match w {
+        Some(w) => format!(
+            "{:.0} kPa at {:.1} m MD ({:.1} m TVD), stand {}",
+            w.value_pa / 1e3,
+            w.depth_m,
+            w.tvd_m,
+            w.stand
+        ),
+        None => "no edge given".to_string(),
+    };
+    row(
+        "least margin to pore + margin (open hole)",
+        worst(&s.min_pore_margin),
+    );
+    row(
+        "largest excess over fracture - margin",
+        worst(&s.max_fracture_excess),
     );
     row(
         "window violations (stands)",

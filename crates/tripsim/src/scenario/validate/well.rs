@@ -44,6 +44,135 @@ fn formation_emw(key: &str, q: &FormationPressure) -> Result<f64, ScenarioError>
     positive(key, finite(key, emw)?, "equivalent mud weight")
 }
 
+/// A pressure of a profile row at true vertical depth `tvd_m`, Pa: an equivalent mud
+/// weight (p = EMW g TVD; a bare number is one, in kg/m3), a gradient (p = gradient TVD)
+/// or a pressure, told apart by the unit.
+fn row_pressure(key: &str, q: &Quantity, tvd_m: f64) -> Result<f64, ScenarioError> {
+    let g = crate::GRAVITY_M_S2;
+    let p = match q {
+        Quantity::Number(v) => finite(key, *v)? * g * tvd_m,
+        Quantity::Text(t) => {
+            if let Ok(emw) = parse_quantity(t, Dimension::Density) {
+                emw * g * tvd_m
+            } else if let Ok(grad) = parse_quantity(t, Dimension::PressureGradient) {
+                grad * tvd_m
+            } else {
+                match parse_quantity(t, Dimension::Pressure) {
+                    Ok(p) => p,
+                    Err(_) => {
+                        return Err(ScenarioError::new(
+                            key,
+                            format!(
+                                "got \"{}\": expected an equivalent mud weight (\"9.6 ppg\"), a \
+                                 pressure gradient (\"0.5 psi/ft\") or a pressure (\"6500 psi\")",
+                                t.trim()
+                            ),
+                        ))
+                    }
+                }
+            }
+        }
+    };
+    let p = finite(key, p)?;
+    if p < 0.0 {
+        return Err(ScenarioError::new(
+            key,
+            format!(
+                "pressure must not be negative, got {} ({} Pa at {} m TVD)",
+                shown(q),
+                num(p),
+                num(tvd_m)
+            ),
+        ));
+    }
+    Ok(p)
+}
+
+/// A raw value as written, for messages.
+fn shown(q: &Quantity) -> String {
+    match q {
+        Quantity::Number(v) => num(*v),
+        Quantity::Text(t) => format!("\"{}\"", t.trim()),
+    }
+}
+
+/// `[[well.pressure_profile]]`: rows increasing in TVD, covering the exposed open hole
+/// (the shoe's TVD to the hole's), pore below fracture at every row.
+fn validate_profile(
+    rows: &[RawPressureRow],
+    shoe_tvd_m: f64,
+    hole_tvd_m: f64,
+) -> Result<Vec<crate::formation::PressureRow>, ScenarioError> {
+    let key = "well.pressure_profile";
+    if rows.is_empty() {
+        return Err(ScenarioError::new(
+            key,
+            "no rows: give at least one `[[well.pressure_profile]]` row, or leave it out",
+        ));
+    }
+    let mut out: Vec<crate::formation::PressureRow> = Vec::with_capacity(rows.len());
+    for (i, r) in rows.iter().enumerate() {
+        let k = |f: &str| format!("{key}[{i}].{f}");
+        let tkey = k("tvd");
+        let tvd_m = non_negative(
+            &tkey,
+            si(&tkey, &r.tvd, Dimension::Length)?,
+            "true vertical depth",
+        )?;
+        if let Some(prev) = out.last() {
+            if tvd_m <= prev.tvd_m {
+                return Err(ScenarioError::new(
+                    tkey,
+                    format!(
+                        "rows must increase in true vertical depth: got {} ({} m) after {} m",
+                        shown(&r.tvd),
+                        num(tvd_m),
+                        num(prev.tvd_m)
+                    ),
+                ));
+            }
+        }
+        let pore_pa = row_pressure(&k("pore"), &r.pore, tvd_m)?;
+        let fracture_pa = row_pressure(&k("fracture"), &r.fracture, tvd_m)?;
+        if fracture_pa <= pore_pa {
+            return Err(ScenarioError::new(
+                k("fracture"),
+                format!(
+                    "fracture pressure {} ({} Pa) must exceed the pore pressure {} ({} Pa) at \
+                     {} m TVD",
+                    shown(&r.fracture),
+                    num(fracture_pa),
+                    shown(&r.pore),
+                    num(pore_pa),
+                    num(tvd_m)
+                ),
+            ));
+        }
+        out.push(crate::formation::PressureRow {
+            tvd_m,
+            pore_pa,
+            fracture_pa,
+        });
+    }
+    // Round-off of the shoe's and the hole's TVD (MD cos I) is not a gap.
+    let tol = 1e-9 * hole_tvd_m.max(1.0);
+    let (first, last) = (out[0].tvd_m, out[out.len() - 1].tvd_m);
+    if first > shoe_tvd_m + tol || last < hole_tvd_m - tol {
+        return Err(ScenarioError::new(
+            key,
+            format!(
+                "the rows cover {} to {} m TVD but must cover the exposed open hole, from the \
+                 casing shoe at {} m TVD to the hole depth at {} m TVD",
+                num(first),
+                num(last),
+                num(shoe_tvd_m),
+                num(hole_tvd_m)
+            ),
+        ));
+    }
+    Ok(out)
+}
+
 /// The `[well]` table.
 pub(super) fn validate_well(w: &RawWell) -> Result<Well, ScenarioError> {
     let hole_depth_m = positive(
@@ -136,6 +265,27 @@ pub(super) fn validate_well(w: &RawWell) -> Result<Well, ScenarioError> {
             ));
         }
     }
+    let pressure_profile = match &w.pressure_profile {
+        None => Vec::new(),
+        Some(rows) => {
+            for (given, key) in [
+                (w.pore_pressure.is_some(), "well.pore_pressure"),
+                (w.fracture_pressure.is_some(), "well.fracture_pressure"),
+            ] {
+                if given {
+                    return Err(ScenarioError::new(
+                        "well.pressure_profile",
+                        format!(
+                            "given together with `{key}`: give the pore and fracture pressure \
+                             either as the profile or as single values, not both"
+                        ),
+                    ));
+                }
+            }
+            let cos_i = inclination_rad.cos();
+            validate_profile(rows, casing_shoe_depth_m * cos_i, hole_depth_m * cos_i)?
+        }
+    };
     let trip_margin_kg_m3 = non_negative(
         "well.trip_margin",
         opt_si("well.trip_margin", &w.trip_margin, Dimension::Density, 0.0)?,
@@ -150,6 +300,150 @@ pub(super) fn validate_well(w: &RawWell) -> Result<Well, ScenarioError> {
         inclination_rad,
         pore_pressure_emw_kg_m3,
         fracture_pressure_emw_kg_m3,
+        pressure_profile,
         trip_margin_kg_m3,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::scenario::Scenario;
+    use crate::units::{PPG_KG_M3, PSI_PA};
+
+    const PAPER: &str = include_str!("../../../../../examples/paper-4500m.toml");
+
+    /// The paper case with its single pore and fracture values replaced by `rows`.
+    fn with_profile(rows: &str) -> Result<Scenario, crate::scenario::ScenarioError> {
+        let text: String = PAPER
+            .lines()
+            .filter(|l| !l.starts_with("pore_pressure") && !l.starts_with("fracture_pressure"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        Scenario::from_toml_str(&format!("{text}\n{rows}"))
+    }
+
+    /// Each of the three forms of a row value: an EMW (p = EMW g TVD), a gradient
+    /// (p = gradient TVD) and a pressure. By hand: 9.6 ppg at 2900 m = 9.6 x 119.826427 x
+    /// 9.80665 x 2900 = 32 714 668 Pa; 0.75 psi/ft at 2900 m = 0.75 x 6894.757 / 0.3048 x
+    /// 2900 = 49 199 794 Pa (16 965 Pa/m, psi = 6894.7573 Pa); 8000 psi = 55 158 056 Pa.
+    #[test]
+    fn profile_rows_in_each_form() {
+        let s = with_profile(
+            "[[well.pressure_profile]]\ntvd = \"2900 m\"\npore = \"9.6 ppg\"\nfracture = \"0.75 psi/ft\"\n\
+             [[well.pressure_profile]]\ntvd = \"4490 m\"\npore = \"7000 psi\"\nfracture = \"8000 psi\"\n",
+        )
+        .unwrap();
+        let rows = &s.well.pressure_profile;
+        assert_eq!(rows.len(), 2);
+        assert_eq!(s.well.pore_pressure_emw_kg_m3, None);
+        assert!(s.well.has_pore_pressure() && s.well.has_fracture_pressure());
+        let emw = 9.6 * PPG_KG_M3 * crate::GRAVITY_M_S2 * 2900.0;
+        assert!((rows[0].pore_pa - emw).abs() < 1e-6 && (emw - 32_714_668.0).abs() < 1.0);
+        let grad = 0.75 * PSI_PA / 0.3048 * 2900.0;
+        assert!(
+            (rows[0].fracture_pa - grad).abs() < 1e-6,
+            "{}",
+            rows[0].fracture_pa
+        );
+        assert!((grad - 49_199_794.0).abs() < 1.0);
+        assert!((rows[1].fracture_pa - 8000.0 * PSI_PA).abs() < 1e-6);
+    }
+
+    /// A profile equal to the constant window gives the same verdict and margins.
+    #[test]
+    fn a_profile_of_the_constant_emws_is_the_constant_window() {
+        let g = crate::GRAVITY_M_S2;
+        let row = |tvd: f64| {
+            format!(
+                "[[well.pressure_profile]]\ntvd = {tvd}\npore = {}\nfracture = {}\n",
+                9.6 * PPG_KG_M3 * g * tvd,
+                14.5 * PPG_KG_M3 * g * tvd
+            )
+        };
+        // Bare numbers are EMWs in kg/m3; these rows give pressures, so write them with
+        // their unit.
+        let rows = format!("{}{}", row(2000.0), row(4490.0));
+        let rows = rows
+            .lines()
+            .map(|l| {
+                if let Some(v) = l.strip_prefix("pore = ") {
+                    format!("pore = \"{v} Pa\"")
+                } else if let Some(v) = l.strip_prefix("fracture = ") {
+                    format!("fracture = \"{v} Pa\"")
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        let profile = with_profile(&rows).unwrap();
+        let constant = Scenario::from_toml_str(PAPER).unwrap();
+        let a = crate::trip_speeds::steady_swab(profile.wellbore(), 0.8, 1.0).unwrap();
+        let b = crate::trip_speeds::steady_swab(constant.wellbore(), 0.8, 1.0).unwrap();
+        assert_eq!(a.window.verdict, b.window.verdict);
+        assert_eq!(
+            a.window.pore_critical_depth_m,
+            b.window.pore_critical_depth_m
+        );
+        let (ma, mb) = (
+            a.window.margin_above_lower_pa.unwrap(),
+            b.window.margin_above_lower_pa.unwrap(),
+        );
+        assert!((ma - mb).abs() < 1e-6 * mb.abs(), "{ma} {mb}");
+    }
+
+    /// Bad profiles name the key and the value as written.
+    #[test]
+    fn bad_profiles_are_refused_naming_the_row() {
+        let two = |a: &str, b: &str| {
+            format!("[[well.pressure_profile]]\n{a}\n[[well.pressure_profile]]\n{b}\n")
+        };
+        let ok0 = "tvd = \"2900 m\"\npore = \"9.6 ppg\"\nfracture = \"14 ppg\"";
+        // Not increasing.
+        let e = with_profile(&two(
+            ok0,
+            "tvd = \"2900 m\"\npore = \"9.6 ppg\"\nfracture = \"14 ppg\"",
+        ))
+        .unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile[1].tvd");
+        assert!(e.reason.contains("\"2900 m\""), "{e}");
+        // Pore above fracture.
+        let e = with_profile(&two(
+            ok0,
+            "tvd = \"4490 m\"\npore = \"9000 psi\"\nfracture = \"8000 psi\"",
+        ))
+        .unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile[1].fracture");
+        assert!(
+            e.reason.contains("\"8000 psi\"") && e.reason.contains("\"9000 psi\""),
+            "{e}"
+        );
+        // Not a pressure.
+        let e = with_profile(&two(
+            ok0,
+            "tvd = \"4490 m\"\npore = \"3 m/s\"\nfracture = \"14 ppg\"",
+        ))
+        .unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile[1].pore");
+        assert!(e.reason.contains("\"3 m/s\""), "{e}");
+        // Not covering the open hole: the hole's TVD is 4500 cos 5 deg = 4482.9 m.
+        let e = with_profile(&two(
+            ok0,
+            "tvd = \"4000 m\"\npore = \"9.6 ppg\"\nfracture = \"14 ppg\"",
+        ))
+        .unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile");
+        assert!(e.reason.contains("4483"), "{e}");
+        // Together with a single value.
+        let text = format!(
+            "{PAPER}\n{}",
+            two(
+                ok0,
+                "tvd = \"4490 m\"\npore = \"9.6 ppg\"\nfracture = \"14 ppg\""
+            )
+        );
+        let e = Scenario::from_toml_str(&text).unwrap_err();
+        assert_eq!(e.key, "well.pressure_profile");
+        assert!(e.reason.contains("well.pore_pressure"), "{e}");
+    }
 }
