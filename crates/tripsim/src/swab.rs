@@ -31,8 +31,13 @@
 //! mud there is held by its yield stress ("plugged") and carries whatever drop the bore
 //! path sets, shared among the plugged sections in proportion to their yield resistance.
 //! Burkhardt's simpler open-end ratio (equal mean velocities in bore and annulus) is
-//! [`open_end_velocity_ratio`]; it is also the exact split of the inertial pressure when
-//! the clinging constant is zero ([`SwabModel::inertial_pressure_pa`]).
+//! [`open_end_velocity_ratio`]; it is also the exact split of the inertial pressure of a
+//! uniform string ([`SwabModel::inertial_pressure_pa`]).
+//!
+//! **Inertia.** Accelerating the pipe accelerates the mud at its mean velocity, which
+//! continuity fixes; the clinging constant shapes the velocity profile across the gap and
+//! acts through the wall shear only, so it does not enter the inertial pressure (Burkhardt
+//! 1961, eq. 3).
 //!
 //! **Force on the string from a section's pressure drop dP** (closed end). The closed-end
 //! pressure acts on the section's full cross-section pi D_p^2/4 (for stepped strings each
@@ -147,7 +152,7 @@ pub fn closed_end_velocity_ratio(pipe_od: f64, hole_d: f64) -> f64 {
 /// Burkhardt's (1961) simple open-end ratio: the displaced steel shared by annulus and bore
 /// in proportion to their areas (equal mean velocities in both),
 /// v_m = v_p (D_p^2 - d_i^2)/(D_h^2 - D_p^2 + d_i^2). The frictional split of
-/// [`SwabModel`] replaces it; it is the inertial split with K_c = 0.
+/// [`SwabModel`] replaces it; for a uniform string it is the inertial split.
 pub fn open_end_velocity_ratio(pipe_od: f64, pipe_id: f64, hole_d: f64) -> f64 {
     (pipe_od * pipe_od - pipe_id * pipe_id)
         / (hole_d * hole_d - pipe_od * pipe_od + pipe_id * pipe_id)
@@ -251,6 +256,49 @@ pub fn pipe_gel_breaking_gradient(gel_strength_pa: f64, bore: f64) -> f64 {
 /// module documentation; the same total holds for an open end).
 pub fn section_force_area(section: &AnnularSection) -> f64 {
     PI * section.pipe_od_m * section.hole_diameter_m / 4.0
+}
+
+/// Whether mud flows through the bore of `sections`: an open end with a bore in every
+/// section.
+fn bore_is_open(sections: &[AnnularSection], end: PipeEnd) -> bool {
+    end == PipeEnd::Open && !sections.is_empty() && sections.iter().all(|s| s.pipe_id_m > 0.0)
+}
+
+/// The signed inertial length L* of a string (`sections`, surface to bit) with `end`, m:
+/// the inertial pressure change at the bit is rho a L* while the pipe accelerates at a (up
+/// positive), the mud a rigid incompressible column.
+///
+/// Accelerating the pipe accelerates the mud at its mean velocity, which continuity fixes
+/// (Burkhardt 1961, eq. 3); the clinging constant does not enter (it shapes the velocity
+/// profile and acts through the wall shear only). With A_p = pi D_p^2/4 the closed
+/// cross-section, A_a the annulus and A_b the bore of a section of length L:
+///
+/// - closed end: the annular mud moves down at a A_p/A_a, so
+///   L* = -sum L_i A_p,i/A_a,i;
+/// - open end: the bore carries sigma a per unit pipe acceleration relative to the pipe,
+///   so the bore's mud accelerates up at a (1 - sigma/A_b) and the annulus's down at
+///   a (A_p - sigma)/A_a (continuity across every plane); the same bit pressure along both
+///   paths, sum L (1 - sigma/A_b) = -sum L (A_p - sigma)/A_a, is linear in sigma:
+///   sigma = (sum L A_p/A_a + sum L)/(sum L/A_a + sum L/A_b), and L* = sum L_i
+///   (1 - sigma/A_b,i). For one section this is -L times Burkhardt's open-end ratio
+///   ([`open_end_velocity_ratio`]).
+pub fn inertial_length_m(sections: &[AnnularSection], end: PipeEnd) -> f64 {
+    let annulus = |s: &AnnularSection| circle_area(s.hole_diameter_m) - circle_area(s.pipe_od_m);
+    let closed_sum: f64 = sections
+        .iter()
+        .map(|s| s.length_m * circle_area(s.pipe_od_m) / annulus(s))
+        .sum();
+    if !bore_is_open(sections, end) {
+        return -closed_sum;
+    }
+    let (mut length, mut per_annulus, mut per_bore) = (0.0, 0.0, 0.0);
+    for s in sections {
+        length += s.length_m;
+        per_annulus += s.length_m / annulus(s);
+        per_bore += s.length_m / circle_area(s.pipe_id_m);
+    }
+    let sigma = (closed_sum + length) / (per_annulus + per_bore);
+    length - sigma * per_bore
 }
 
 /// Joukowsky's water-hammer pressure rho c |dv| for a velocity change dv, Pa.
@@ -470,6 +518,8 @@ pub struct SwabModel {
     yield_force_n: f64,
     /// Closed-end force magnitude of each section as the speed goes to zero, N.
     section_yield_force_n: Vec<f64>,
+    /// The signed inertial length L* ([`inertial_length_m`]), m.
+    inertial_length_m: f64,
     /// Laminar wall stress from the exact yield-stress solution ([`crate::plastic_flow`])
     /// instead of the textbook linearised one ([`Self::for_dynamics`]).
     exact_yield: bool,
@@ -501,9 +551,8 @@ impl SwabModel {
             settings.density_kg_m3,
             settings.flow_model,
         );
-        let bore_open = settings.end == PipeEnd::Open
-            && !sections.is_empty()
-            && sections.iter().all(|s| s.pipe_id_m > 0.0);
+        let bore_open = bore_is_open(sections, settings.end);
+        let inertial_length = inertial_length_m(sections, settings.end);
         let sections: Vec<Section> = sections
             .iter()
             .map(|a| {
@@ -562,6 +611,7 @@ impl SwabModel {
             gel_force_n: 0.0,
             yield_force_n: 0.0,
             section_yield_force_n: Vec::new(),
+            inertial_length_m: inertial_length,
             exact_yield,
         };
         if exact_yield {
@@ -819,70 +869,32 @@ impl SwabModel {
         -(self.resisting_force_n(v) - self.yield_force_n) * v.signum()
     }
 
-    /// Inertial pressure change at the bit while the pipe at velocity `v` accelerates at
-    /// `a` (both up positive), Pa; add it to the frictional [`Self::pressure_pa`].
+    /// Inertial pressure change at the bit while the pipe accelerates at `a` (up
+    /// positive), Pa; add it to the frictional [`Self::pressure_pa`].
     ///
-    /// Closed end (Burkhardt 1961; Bourgoyne et al., *Applied Drilling Engineering*,
-    /// §4.13): the annular mud accelerates at a (v_m/v + K_c), so
-    /// dP = -rho a sum L_i (v_m/v ratio_i + K_c,i). Open end: the bore's mud (lab
-    /// acceleration a (1 - sigma/A_b)) and the annulus's must give the same bit pressure:
-    /// sum L (1 - sigma/A_b) = -sum L ((A_p - sigma)/A_a + K_c), linear in sigma; then
-    /// dP = rho a sum L_i (1 - sigma/A_b,i). For one section and K_c = 0 this is
-    /// -rho a L times Burkhardt's open-end ratio ([`open_end_velocity_ratio`]). K_c is the
-    /// frictional state's at speed |v|. The mud is incompressible here; a real mud column
-    /// answers a change dv of the pipe speed within less than its round-trip time 2L/c
-    /// with at most Joukowsky's rho c |dv| ([`water_hammer_pressure`], c the settings'
-    /// sound speed), so the result is bounded by that, with `speed_change_m_s` the
-    /// largest change of the pipe speed within the last 2L/c ([`SpeedWindow`]).
-    pub fn inertial_pressure_pa(&self, v: f64, a: f64, speed_change_m_s: f64) -> f64 {
+    /// The mud is a rigid column whose mean velocity continuity fixes, so the pressure is
+    /// rho a L* with the signed inertial length L* of [`Self::inertial_length_m`]; it does
+    /// not depend on the speed (the clinging constant does not enter the inertia). The mud
+    /// is incompressible here; a real mud column answers a change dv of the pipe speed
+    /// within less than its round-trip time 2L/c with at most Joukowsky's rho c |dv|
+    /// ([`water_hammer_pressure`], c the settings' sound speed), so the result is bounded
+    /// by that, with `speed_change_m_s` the largest change of the pipe speed within the
+    /// last 2L/c ([`SpeedWindow`]).
+    pub fn inertial_pressure_pa(&self, a: f64, speed_change_m_s: f64) -> f64 {
         let rho = self.settings.density_kg_m3;
-        let p = rho * a * self.inertial_length_m(v.abs());
+        let p = rho * a * self.inertial_length_m;
         let bound = water_hammer_pressure(rho, self.settings.sound_speed_m_s, speed_change_m_s);
         p.clamp(-bound, bound)
     }
 
-    /// The signed length L* of [`Self::inertial_pressure_pa`] at pipe speed `speed` >= 0:
-    /// the unbounded inertial pressure is rho a L*, m (closed end -sum L_i (ratio_i +
-    /// K_c,i), open end sum L_i (1 - sigma/A_b,i)). It depends on the speed only through
-    /// the regime's K_c.
-    fn inertial_length_m(&self, speed: f64) -> f64 {
-        // K_c of the frictional state: the fixed or laminar value unless it follows the
-        // regime (what `annulus_state` returns without solving the flow).
-        let kc_of = |s: &Section, ratio: f64| {
-            if self.regime_clinging {
-                self.annulus_state(s, ratio, speed).kc
-            } else {
-                s.kc_rest
-            }
-        };
-        if self.bore_open {
-            let split = if self.regime_clinging {
-                self.open_split(speed).sigma
-            } else {
-                0.0
-            };
-            let (mut num, mut den, mut bore_sum) = (0.0, 0.0, 0.0);
-            for s in &self.sections {
-                let kc = kc_of(s, s.ratio(split));
-                let l = s.geometry.length_m;
-                num += l * (s.closed_area_m2 / s.annulus_area_m2 + kc) + l;
-                den += l / s.annulus_area_m2 + l / s.bore_area_m2;
-                bore_sum += l / s.bore_area_m2;
-            }
-            let sigma = num / den;
-            let length: f64 = self.sections.iter().map(|s| s.geometry.length_m).sum();
-            length - sigma * bore_sum
-        } else {
-            let sum: f64 = self
-                .sections
-                .iter()
-                .map(|s| s.geometry.length_m * (s.closed_ratio + kc_of(s, s.closed_ratio)))
-                .sum();
-            -sum
-        }
+    /// The signed inertial length L*, m: the unbounded inertial pressure at the bit is
+    /// rho a L* for a pipe acceleration a (up positive); the free function
+    /// [`fn@inertial_length_m`] gives it.
+    pub fn inertial_length_m(&self) -> f64 {
+        self.inertial_length_m
     }
 
-    /// Section by section state at pipe velocity `v`, for a calculator.
+    /// Section by section state at pipe velocity `v`, for a calculator.    /// Section by section state at pipe velocity `v`, for a calculator.
     pub fn sections_report(&self, v: f64) -> Vec<SectionReport> {
         let speed = v.abs();
         // Pressure changes and velocities take the sign of -v (zero at rest).
@@ -1197,8 +1209,8 @@ const TABLE_CELLS: usize = 24;
 /// directly rather than split further.
 const TABLE_MIN_WIDTH: f64 = 1e-7;
 
-/// Columns of the [`SwabTable`]: bit pressure drop, force magnitude, inertial length.
-const TABLE_COLUMNS: usize = 3;
+/// Columns of the [`SwabTable`]: bit pressure drop, force magnitude.
+const TABLE_COLUMNS: usize = 2;
 
 type Columns = [f64; TABLE_COLUMNS];
 
@@ -1214,7 +1226,7 @@ struct TableCell {
 
 /// The dynamic mud model ([`SwabModel::for_dynamics`]) with its speed-dependent totals
 /// tabulated: the frictional pressure drop at the bit and the resisting force (closed or
-/// open end), and the signed length of the inertial pressure. The exact law costs a Newton
+/// open end); the inertial pressure does not depend on the speed. The exact law costs a Newton
 /// solve per section (and for an open end a root search for the bore's share) at every
 /// evaluation; a run evaluates it about 10^5 times at speeds it visits again and again.
 ///
@@ -1239,8 +1251,6 @@ pub struct SwabTable {
     u_max: f64,
     cell_width: f64,
     cells: Vec<std::sync::OnceLock<TableCell>>,
-    /// The inertial length when it does not depend on the speed (K_c fixed).
-    constant_inertial_length_m: Option<f64>,
 }
 
 impl SwabTable {
@@ -1248,8 +1258,6 @@ impl SwabTable {
     pub fn new(model: SwabModel, max_speed_m_s: f64) -> Self {
         let n = model.law.rheology().herschel_bulkley().1;
         let exponent = n / (n + 1.0);
-        let constant_inertial_length_m =
-            (!model.regime_clinging).then(|| model.inertial_length_m(0.0));
         let u_max = if exponent == 0.5 {
             max_speed_m_s.max(1e-6).sqrt()
         } else {
@@ -1263,7 +1271,6 @@ impl SwabTable {
             cells: (0..TABLE_CELLS)
                 .map(|_| std::sync::OnceLock::new())
                 .collect(),
-            constant_inertial_length_m,
         }
     }
 
@@ -1306,11 +1313,7 @@ impl SwabTable {
     /// The exact columns at speed >= 0.
     fn exact_at_speed(&self, speed: f64) -> Columns {
         let (drop, force) = self.model.totals(speed);
-        let inertia = match self.constant_inertial_length_m {
-            Some(l) => l,
-            None => self.model.inertial_length_m(speed),
-        };
-        [drop, force, inertia]
+        [drop, force]
     }
 
     fn exact(&self, u: f64) -> Columns {
@@ -1370,8 +1373,8 @@ impl SwabTable {
         cell
     }
 
-    /// (Bit pressure drop in the return direction, force magnitude, inertial length) at
-    /// speed >= 0: from the table, or directly where it does not reach.
+    /// (Bit pressure drop in the return direction, force magnitude) at speed >= 0: from
+    /// the table, or directly where it does not reach.
     #[inline]
     fn columns(&self, speed: f64) -> Columns {
         let u = self.u_of(speed);
@@ -1389,18 +1392,14 @@ impl SwabTable {
         }
         let (u0, u1) = (cell.knots[i], cell.knots[i + 1]);
         let h = u1 - u0;
-        let mut out = hermite(
+        hermite(
             (u - u0) / h,
             h,
             &cell.values[i],
             &cell.slopes[i],
             &cell.values[i + 1],
             &cell.slopes[i + 1],
-        );
-        if let Some(l) = self.constant_inertial_length_m {
-            out[2] = l;
-        }
-        out
+        )
     }
 
     /// [`SwabModel::pressure_pa`] from the table.
@@ -1429,17 +1428,10 @@ impl SwabTable {
         -(self.resisting_force_n(v) - self.model.yield_force_n) * v.signum()
     }
 
-    /// [`SwabModel::inertial_pressure_pa`] from the table.
-    pub fn inertial_pressure_pa(&self, v: f64, a: f64, speed_change_m_s: f64) -> f64 {
-        let rho = self.model.settings.density_kg_m3;
-        let length = match self.constant_inertial_length_m {
-            Some(l) => l,
-            None => self.columns(v.abs())[2],
-        };
-        let p = rho * a * length;
-        let bound =
-            water_hammer_pressure(rho, self.model.settings.sound_speed_m_s, speed_change_m_s);
-        p.clamp(-bound, bound)
+    /// [`SwabModel::inertial_pressure_pa`] (not tabulated: it does not depend on the
+    /// speed).
+    pub fn inertial_pressure_pa(&self, a: f64, speed_change_m_s: f64) -> f64 {
+        self.model.inertial_pressure_pa(a, speed_change_m_s)
     }
 }
 
@@ -1728,10 +1720,6 @@ mod tests {
                             let pairs = [
                                 (table.pressure_pa(v), exact.pressure_pa(v)),
                                 (table.resisting_force_n(v), exact.resisting_force_n(v)),
-                                (
-                                    table.inertial_pressure_pa(v, 0.3, 10.0),
-                                    exact.inertial_pressure_pa(v, 0.3, 10.0),
-                                ),
                                 (
                                     table.sliding_pressure_pa(v, 1.0),
                                     exact.sliding_pressure_pa(v, 1.0),

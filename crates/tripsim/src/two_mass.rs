@@ -409,11 +409,11 @@ impl TwoMass {
             Contact::Stuck => (0.0, 0.0),
             Contact::Sliding(d) => (
                 self.mud.sliding_pressure_pa(v, d),
-                self.mud.inertial_pressure_pa(v, a, speed_change_m_s),
+                self.mud.inertial_pressure_pa(a, speed_change_m_s),
             ),
             Contact::Free => (
                 self.mud.pressure_pa(v),
-                self.mud.inertial_pressure_pa(v, a, speed_change_m_s),
+                self.mud.inertial_pressure_pa(a, speed_change_m_s),
             ),
         };
         (friction, inertia, hydrostatic + friction + inertia)

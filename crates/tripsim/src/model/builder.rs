@@ -392,8 +392,8 @@ fn mud_contacts(
 
 /// The mud tables in the speed's power that makes the law smooth at rest
 /// ([`SpeedTable::exponent_for`]): each annular section's element drop (closed string),
-/// the lumped force and bit pressure (open string), and the inertial pressure per unit
-/// acceleration.
+/// the lumped force and bit pressure (open string); and the inertial pressure per unit
+/// acceleration, a constant ([`crate::swab::inertial_length_m`]).
 fn mud_forces(
     s: DrillingSystem<'_>,
     annulus: &[AnnularSection],
@@ -436,21 +436,16 @@ fn mud_forces(
         TABLE_INTERVALS,
         exponent,
     );
-    // Linear in the acceleration; the water-hammer bound is applied by the simulator.
-    let inertial_fn = |v: f64| swab.inertial_pressure_pa(v.max(1e-6), 1e-9, f64::INFINITY) * 1e9;
-    let inertial = SpeedTable::new(
-        &[&inertial_fn],
-        TABLE_TOP_SPEED_M_S,
-        TABLE_INTERVALS,
-        exponent,
-    );
+    // rho L*: linear in the acceleration, independent of the speed; the water-hammer
+    // bound is applied by the simulator.
+    let inertial_pa_s2_m = s.mud.density_kg_m3 * swab.inertial_length_m();
     drop(drop_refs);
     drop(drop_fns);
     MudForces {
         swab,
         element_drop,
         lumped,
-        inertial,
+        inertial_pa_s2_m,
         closed,
         density_kg_m3: s.mud.density_kg_m3,
         sound_speed_m_s: s.mud.sound_speed_m_s,

@@ -116,9 +116,9 @@ pub struct MudForces {
     /// Open bore: the lumped viscous force (function 0) and the bit's frictional pressure
     /// (function 1) of the bit's speed.
     pub lumped: SpeedTable,
-    /// Burkhardt's inertial pressure per unit bit acceleration (Pa s^2/m) of the bit's
-    /// speed, before the water-hammer bound ([`SwabModel::inertial_pressure_pa`]).
-    pub inertial: SpeedTable,
+    /// Burkhardt's inertial pressure per unit bit acceleration, rho L* (Pa s^2/m), before
+    /// the water-hammer bound ([`SwabModel::inertial_pressure_pa`]).
+    pub inertial_pa_s2_m: f64,
     pub closed: bool,
     pub density_kg_m3: f64,
     pub sound_speed_m_s: f64,

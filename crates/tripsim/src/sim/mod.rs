@@ -966,7 +966,7 @@ impl Simulator {
         };
         let (lo, hi) = self.water_hammer.push(vy);
         let bound = m.mud.density_kg_m3 * m.mud.sound_speed_m_s * (vy - lo).max(hi - vy);
-        let inertial_pressure_pa = (m.mud.inertial.eval_at(0, vy.abs()) * ay).clamp(-bound, bound);
+        let inertial_pressure_pa = (m.mud.inertial_pa_s2_m * ay).clamp(-bound, bound);
         let tvd = (m.bit_depth_m() - y) * m.cos_inclination;
         let hydrostatic = m.mud.density_kg_m3 * crate::GRAVITY_M_S2 * tvd;
         let bhp = hydrostatic + friction_pressure_pa + inertial_pressure_pa;
