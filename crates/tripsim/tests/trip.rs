@@ -307,7 +307,7 @@ fn hoisting_report_of_the_textbook_example() {
 /// pick-up on a critically damped line, the same in all three), is the force of the gel the string
 /// rested in, proportional to the gel strength. With gels of 2 Pa (10 s) and 8 Pa
 /// (10 min), connections of 40 s and 600 s (rests of 44 s and 604 s with the two 2 s
-/// take-ups) give the gels G(44 s) and G(604 s) of the fitted law (Moore 1959); the second
+/// take-ups) give the gels G(44 s) and G(604 s) of the default log law; the second
 /// stand's breakaway forces must stand in the same ratio to 3 %.
 #[test]
 fn gel_breakaway_follows_the_gel_law_at_two_rest_times() {
@@ -346,7 +346,7 @@ fn gel_breakaway_follows_the_gel_law_at_two_rest_times() {
         (ra - 44.0).abs() < 1e-9 && (rb - 604.0).abs() < 1e-9,
         "{ra} {rb}"
     );
-    let law = GelAgeing::fit(2.0, 8.0).unwrap();
+    let law = GelAgeing::log(2.0, 8.0, None).unwrap();
     assert!((ga - law.strength_pa(44.0)).abs() < 1e-12);
     assert!((gb - law.strength_pa(604.0)).abs() < 1e-12);
     let (da, db) = (fa - f0, fb - f0);

@@ -231,6 +231,10 @@ pub struct RawMud {
     /// API 10-second and 10-minute gels: the gel's build-up with rest time (trips).
     pub gel_10s: Option<Quantity>,
     pub gel_10min: Option<Quantity>,
+    /// Optional API 30-minute gel (with the log law): a second segment of the build-up.
+    pub gel_30min: Option<Quantity>,
+    /// The build-up law through the gels: "log" (default) or "first-order".
+    pub gel_law: Option<String>,
     /// A number, or "computed" (default: from the annular geometry and flow regime).
     pub clinging_constant: Option<NumberOrName>,
     /// "api-rp-13d" (default) or "laminar".

@@ -1,5 +1,5 @@
 //! The `[trip]` table (a whole trip, stand by stand), and the keys of other tables only a
-//! trip reads: `rig.drawworks_power`, `mud.gel_10s` and `mud.gel_10min`.
+//! trip reads: `rig.drawworks_power` (the gels' build-up is read with `[mud]`).
 //!
 //! ```toml
 //! [trip]
@@ -25,7 +25,6 @@ use super::validate::checks::{
     finite, non_negative_si, opt_non_negative_si, opt_positive_si, positive_si,
 };
 use super::{ScenarioError, ScenarioFile};
-use crate::gel::GelAgeing;
 use crate::units::Dimension;
 use serde::de::{self, Deserializer, Visitor};
 use serde::{Deserialize, Serialize};
@@ -538,33 +537,6 @@ pub(super) fn complete(
     raw: &super::raw::RawScenario,
     file: &mut ScenarioFile,
 ) -> Result<(), ScenarioError> {
-    let m = &raw.mud;
-    match (&m.gel_10s, &m.gel_10min) {
-        (Some(a), Some(b)) => {
-            let g10s = positive_si("mud.gel_10s", a, Dimension::Pressure, "10-second gel")?;
-            let g10m = positive_si("mud.gel_10min", b, Dimension::Pressure, "10-minute gel")?;
-            let ageing = GelAgeing::fit(g10s, g10m)
-                .map_err(|e| ScenarioError::new("mud.gel_10min", e.to_string()))?;
-            file.mud.gel_ageing = Some(ageing);
-            if m.gel_strength.is_none() {
-                // At the start the mud has rested long: the 10-minute gel.
-                file.mud.gel_strength_pa = g10m;
-            }
-        }
-        (Some(_), None) => {
-            return Err(ScenarioError::new(
-                "mud.gel_10min",
-                "missing: mud.gel_10s is given, and the gel's build-up with rest time needs both",
-            ))
-        }
-        (None, Some(_)) => {
-            return Err(ScenarioError::new(
-                "mud.gel_10s",
-                "missing: mud.gel_10min is given, and the gel's build-up with rest time needs both",
-            ))
-        }
-        (None, None) => {}
-    }
     if let (Some(rr), Some(rig)) = (&raw.rig, file.rig.as_mut()) {
         if let Some(q) = &rr.drawworks_power {
             rig.drawworks_power_w = Some(positive_si(

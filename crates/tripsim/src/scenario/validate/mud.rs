@@ -1,7 +1,8 @@
-//! The `[mud]` table: density, rheology (by parameters or Fann readings), gel, clinging
-//! constant, flow model, sound speed.
+//! The `[mud]` table: density, rheology (by parameters or Fann readings), gel and its
+//! build-up with rest time, clinging constant, flow model, sound speed.
 
 use super::values::*;
+use crate::gel::{GelAgeing, GelLaw, GelReadings};
 use crate::rheology::{fit, FlowModel, Rheology, RheologyKind};
 use crate::scenario::raw::*;
 use crate::scenario::*;
@@ -90,6 +91,10 @@ fn validate_mud(m: &RawMud, density: f64) -> Result<Mud, ScenarioError> {
         )?,
         "sound speed",
     )?;
+    let gel_ageing = validate_gel_ageing(m)?;
+    // Without a gel strength the mud at the start has rested long: the last API reading
+    // (the law's value after a long rest), or no gel.
+    let rested_gel_pa = gel_ageing.map_or(0.0, |(_, last)| last);
     Ok(Mud {
         density_kg_m3: density,
         rheology,
@@ -100,15 +105,126 @@ fn validate_mud(m: &RawMud, density: f64) -> Result<Mud, ScenarioError> {
                 "mud.gel_strength",
                 &m.gel_strength,
                 Dimension::Pressure,
-                0.0,
+                rested_gel_pa,
             )?,
             "gel strength",
         )?,
-        gel_ageing: None,
+        gel_ageing: gel_ageing.map(|(law, _)| law),
         clinging,
         flow_model,
         sound_speed_m_s,
     })
+}
+
+/// The gel's build-up with rest time from the API gels `mud.gel_10s`, `mud.gel_10min`
+/// and `mud.gel_30min` by the law `mud.gel_law` ([`crate::gel`]), with the last reading;
+/// `None` without gels. Every key is checked with the value as written: both of the first
+/// two or neither, positive, never falling with rest time, the 30-minute gel with the log
+/// law only, no law without gels.
+fn validate_gel_ageing(m: &RawMud) -> Result<Option<(GelAgeing, f64)>, ScenarioError> {
+    let law = match m.gel_law.as_deref() {
+        None => GelLaw::default(),
+        Some(name) => GelLaw::from_name(name).ok_or_else(|| {
+            ScenarioError::new(
+                "mud.gel_law",
+                format!(
+                    "unknown gel law \"{name}\"; expected \"{}\" or \"{}\"",
+                    GelLaw::NAMES[0],
+                    GelLaw::NAMES[1]
+                ),
+            )
+        })?,
+    };
+    let reading = |key: &str, q: &Quantity, what: &str| -> Result<Given, ScenarioError> {
+        let g = si(key, q, Dimension::Pressure)?;
+        positive(key, g.clone(), what)?;
+        Ok(g)
+    };
+    let (g10s, g10m) = match (&m.gel_10s, &m.gel_10min) {
+        (Some(a), Some(b)) => (
+            reading("mud.gel_10s", a, "10-second gel")?,
+            reading("mud.gel_10min", b, "10-minute gel")?,
+        ),
+        (Some(_), None) => {
+            return Err(ScenarioError::new(
+                "mud.gel_10min",
+                "missing: mud.gel_10s is given, and the gel's build-up with rest time needs both",
+            ))
+        }
+        (None, Some(_)) => {
+            return Err(ScenarioError::new(
+                "mud.gel_10s",
+                "missing: mud.gel_10min is given, and the gel's build-up with rest time needs both",
+            ))
+        }
+        (None, None) => {
+            for (key, given) in [
+                ("mud.gel_30min", m.gel_30min.is_some()),
+                ("mud.gel_law", m.gel_law.is_some()),
+            ] {
+                if given {
+                    return Err(ScenarioError::new(
+                        key,
+                        "needs mud.gel_10s and mud.gel_10min: the gel's build-up runs through the API readings",
+                    ));
+                }
+            }
+            return Ok(None);
+        }
+    };
+    if g10m.si < g10s.si {
+        return Err(ScenarioError::new(
+            "mud.gel_10min",
+            format!(
+                "the 10-minute gel {} is below the 10-second gel {}: a gel that falls with rest time is not a reading of a water-based mud",
+                g10m.shown(),
+                g10s.shown()
+            ),
+        ));
+    }
+    let g30m = match &m.gel_30min {
+        None => None,
+        Some(q) => {
+            let g = reading("mud.gel_30min", q, "30-minute gel")?;
+            if law == GelLaw::FirstOrder {
+                return Err(ScenarioError::new(
+                    "mud.gel_30min",
+                    format!(
+                        "got {}, but mud.gel_law = \"first-order\" is fitted through the 10-second and 10-minute gels only: remove mud.gel_30min or use the \"log\" law",
+                        g.shown()
+                    ),
+                ));
+            }
+            if g.si < g10m.si {
+                return Err(ScenarioError::new(
+                    "mud.gel_30min",
+                    format!(
+                        "the 30-minute gel {} is below the 10-minute gel {}: a gel that falls with rest time (\"fragile\") is not a reading of a water-based mud, whose gel is progressive or flat",
+                        g.shown(),
+                        g10m.shown()
+                    ),
+                ));
+            }
+            Some(g)
+        }
+    };
+    let readings = GelReadings {
+        ten_second_pa: g10s.si,
+        ten_minute_pa: g10m.si,
+        thirty_minute_pa: g30m.as_ref().map(|g| g.si),
+    };
+    let ageing = GelAgeing::new(law, readings).map_err(|e| {
+        ScenarioError::new(
+            "mud.gel_10min",
+            format!(
+                "{e} (mud.gel_10s = {}, mud.gel_10min = {}, mud.gel_law = \"{}\")",
+                g10s.shown(),
+                g10m.shown(),
+                law.name()
+            ),
+        )
+    })?;
+    Ok(Some((ageing, g30m.map_or(g10m.si, |g| g.si))))
 }
 
 /// The rheology: its model and parameters, given or fitted to the Fann readings.
