@@ -252,6 +252,9 @@ fn mud_rows(s: &mut String, sc: &ScenarioFile, gel: &tripsim::trip_speeds::GelBr
             sc.mud.gel_strength_pa / tripsim::units::LBF_PER_100FT2_PA
         ),
     );
+    if let Some(ageing) = &sc.mud.gel_ageing {
+        row(s, "gel build-up with rest time", ageing.to_string());
+    }
     row(s, "gel-breaking pressure, annulus", pa_psi(gel.annulus_pa));
     row(
         s,
