@@ -55,9 +55,13 @@ fn damping_plus_minus_30_percent_changes_the_response_by_under_one_percent() {
             "dynamic_hook_load_n",
             [0.2469, 0.1755, 0.0718, -0.0719, -0.1764, -0.2486],
         ),
+        // The max swab includes the inertial pressure of the mud's mean flow (Burkhardt's
+        // eq. 3, without the clinging constant: half the former inertial length), so its
+        // damping sensitivities moved by up to 0.003 points (formerly 0.4428, 0.3135,
+        // 0.1273, -0.1267, -0.3090, -0.4340), still far under 1 %.
         (
             "max_swab_pressure_pa",
-            [0.4428, 0.3135, 0.1273, -0.1267, -0.3090, -0.4340],
+            [0.4422, 0.3135, 0.1277, -0.1272, -0.3106, -0.4364],
         ),
         (
             "peak_bha_acceleration_m_s2",
