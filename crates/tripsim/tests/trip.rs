@@ -352,6 +352,10 @@ fn gel_breakaway_follows_the_gel_law_at_two_rest_times() {
     let (da, db) = (fa - f0, fb - f0);
     assert!(da > 0.0 && db > da, "{f0} {fa} {fb}");
     let ratio = (da / db) / (ga / gb);
+    eprintln!(
+        "gels {ga:.4} / {gb:.4} Pa, force ratio {:.4}, ratio of ratios {ratio:.4}",
+        da / db
+    );
     assert!(
         (ratio - 1.0).abs() < 0.03,
         "force ratio {} vs gel ratio {}",
