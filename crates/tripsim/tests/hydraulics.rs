@@ -1045,3 +1045,29 @@ fn impossible_gel_readings_are_refused() {
         assert_eq!(e.key, key, "{e:?}");
     }
 }
+
+/// The default case's mud inertia in both string models: rho L* with L* by hand over its
+/// three annular sections (3000 m of 4 1/2 in pipe in 8.835 in casing, 1350 m of it in the
+/// 8 1/2 in hole, 150 m of 6 1/2 in collars in the hole): D_p^2/(D_h^2 - D_p^2) =
+/// 0.0130645/0.0372949 = 0.350302, 0.0130645/0.0335483 = 0.389423 and 0.0272580/0.0193548
+/// = 1.408333; L* = -(1050.907 + 525.721 + 211.250) = -1787.878 m; rho L* = -2.25273e6
+/// Pa s2/m. (With K_c = 0.45 over the 4500 m it would be -3812.9 m.)
+#[test]
+fn default_case_inertia_in_both_models_by_hand() {
+    let s = Scenario::from_toml_str(PAPER).unwrap();
+    let by_hand = -1787.878;
+    let two_mass = s.two_mass();
+    // 1 m/s2 with a speed change far above any water-hammer cap.
+    let p = two_mass.mud.inertial_pressure_pa(1.0, 1e3);
+    eprintln!(
+        "two-mass: {p:.0} Pa per m/s2 (by hand {:.0})",
+        1260.0 * by_hand
+    );
+    assert!(rel(p, 1260.0 * by_hand) < 1e-6, "{p}");
+    let model =
+        tripsim::model::builder::build(s.system(), tripsim::distributed::Mesh::ElementLength(10.0))
+            .unwrap();
+    let q = model.mud.inertial_pa_s2_m;
+    eprintln!("distributed: {q:.0} Pa s2/m");
+    assert!(rel(q, 1260.0 * by_hand) < 1e-6, "{q}");
+}
