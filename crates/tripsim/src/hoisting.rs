@@ -242,6 +242,25 @@ impl Hoist {
         }
     }
 
+    /// Hook force at time t, position x, speed v, with the line's stiffness and damping at
+    /// the hook at that time (-dF/dx and -dF/dv: n^2 E_r A_r / L_u(t) and c_h; zero under a
+    /// prescribed force): the force is linear in x and v for a given time, so the
+    /// simulator can take the line's force at the new time ([`crate::sim`], "The drilling
+    /// line").
+    pub fn force_and_slopes(&self, t: f64, x: f64, v: f64) -> (f64, f64, f64) {
+        match self {
+            Hoist::Line { drive, profile } => {
+                let (xd, vd, _) = profile.command(t);
+                (
+                    drive.force(x, v, xd, vd),
+                    drive.stiffness(xd),
+                    drive.damping_n_s_m,
+                )
+            }
+            Hoist::Force(table) => (table.force(t), 0.0, 0.0),
+        }
+    }
+
     /// Commanded block position (0 for a prescribed force).
     pub fn command_m(&self, t: f64) -> f64 {
         match self {

@@ -219,15 +219,23 @@ impl StringModel {
         self.hoist.stiffness_at_rest()
     }
 
-    /// Largest stable step of the explicit scheme ([`crate::sim`]): 2 / omega_max with
-    /// omega_max^2 bounded by Gershgorin's theorem on M^-1 K (row sums |K_ij| / m_i, the
-    /// line spring at node 0, unrelaxed stiffness), reduced for a Kelvin-Voigt damping
-    /// ratio xi = omega_max tau / 2 at that frequency to (2/omega_max)(sqrt(1 + xi^2) - xi)
-    /// (central differences with the velocity lagged half a step). For a uniform bar this
-    /// is h / c: a wave crosses one element per step.
+    /// Largest stable step of the explicit scheme ([`crate::sim`]): 2 / omega_max, with
+    /// omega_max^2 the largest eigenvalue of M^-1 K bounded by the largest of the
+    /// elements' own (Irons' element eigenvalue theorem: the assembled eigenvalues never
+    /// exceed the largest element eigenvalue, and the point masses and the travelling
+    /// mass on the nodes only lower them). An element of lumped mass m_e/2 at each end
+    /// and unrelaxed stiffness k_U has omega^2 = 4 k_U / m_e, i.e. 2 / omega = h / c: the
+    /// Courant step, at which a uniform bar's waves travel one element per step without
+    /// dispersion (a consistent mass would allow only h / (c sqrt 3)). The drilling line
+    /// does not enter: the simulator takes its force at the new time (module
+    /// documentation of [`crate::sim`], "The drilling line"), which is stable at any
+    /// step. Gershgorin's bound on the rows (row sums |K_ij| / m_i) is also an upper
+    /// bound; the smaller of the two is taken. Reduced for a Kelvin-Voigt damping ratio
+    /// xi = omega_max tau / 2 at that frequency to (2/omega_max)(sqrt(1 + xi^2) - xi)
+    /// (central differences with the velocity lagged half a step).
     pub fn stable_time_step_s(&self) -> f64 {
         let n = self.node_count();
-        let mut w2_max = 0.0f64;
+        let mut gershgorin = 0.0f64;
         for i in 0..n {
             let mut row = 0.0;
             if i > 0 {
@@ -236,12 +244,12 @@ impl StringModel {
             if i + 1 < n {
                 row += 2.0 * self.unrelaxed_stiffness_n_m(i);
             }
-            if i == 0 {
-                row += self.line_stiffness_n_m();
-            }
-            w2_max = w2_max.max(row / self.node_mass_kg[i]);
+            gershgorin = gershgorin.max(row / self.node_mass_kg[i]);
         }
-        let w = w2_max.sqrt();
+        let element = (0..self.element_count())
+            .map(|e| 4.0 * self.unrelaxed_stiffness_n_m(e) / self.element_mass_kg[e])
+            .fold(0.0f64, f64::max);
+        let w = gershgorin.min(element).sqrt();
         let xi = 0.5 * w * self.kelvin_voigt_time_s;
         2.0 / w * ((1.0 + xi * xi).sqrt() - xi)
     }

@@ -16,6 +16,23 @@
 //! [`StringModel::stable_time_step_s`] (for a uniform bar h / c: the Courant step, where the
 //! scheme transports a wave one element per step without dispersion).
 //!
+//! **The drilling line** is treated implicitly at node 0: its force is linear in the top's
+//! position and speed at a given time, F = F(t_n, u_0^n, v_0^(n-1/2)) - k_l (u_0 - u_0^n)
+//! - c_l (v_0 - v_0^(n-1/2)) (k_l = n^2 E_r A_r / L_u(t_n), which rises as the drum reels
+//! in, and c_l the line's dashpot), and the step takes it at the new time: the spring at
+//! Newmark's average (u^(n+1) + 2 u^n + u^(n-1))/4 = u^n + dt/4 (v^(n+1/2) - v^(n-1/2)),
+//! the dashpot at the centred velocity (v^(n-1/2) + v^(n+1/2))/2 (the trapezoidal rule,
+//! Newmark beta = 1/4, gamma = 1/2; Hughes, The Finite Element Method, 2000, section 9.1).
+//! Node 0's equation is then the explicit one with the effective mass
+//! m_0 + dt^2 k_l / 4 + dt c_l / 2: one scalar equation per step, solved by the node pass
+//! itself, with the contact projection on the same effective mass (a node at rest does
+//! not change velocity, so its holding force is the explicit force). For the line alone
+//! this is the average-acceleration rule, stable at any step and without numerical
+//! damping; with the string the stability limit is that of the string without the line
+//! (dt^2 K_string < 4 M, since the line's dt^2 k_l / 4 enters both sides), so the line
+//! never sets the step. The hook force reported and booked as the input work is the one
+//! applied, the line's at the new time.
+//!
 //! **Contacts** (Karnopp 1985, per node, at the velocity level; with a lumped mass each
 //! node's projection is exact and independent): with v* = v^(n-1/2) + dt F/m the velocity
 //! without contact force, a node at rest stays at rest if the force that holds it,
@@ -779,8 +796,15 @@ impl Simulator {
         let t = self.step as f64 * dt;
         let n = self.model.node_count();
         let ne = n - 1;
-        let hook = self.model.hoist.force(t, self.u[0], self.v[0]);
+        // The line's force at the new time (module documentation, "The drilling line"):
+        // its explicit value here, the implicit part through node 0's effective mass.
+        let (hook, k_line, c_line) = self.model.hoist.force_and_slopes(t, self.u[0], self.v[0]);
         let ext0 = hook - self.model.static_hook_load_n;
+        let implicit = 0.25 * dt * k_line + 0.5 * c_line;
+        let m0 = self.model.node_mass_kg[0] + dt * implicit;
+        self.node.inv_mass[0] = 1.0 / m0;
+        self.node.mass_per_dt[0] = m0 / dt;
+        self.node.slip_dv[0] = dt * self.node.lim_k[0] / m0;
 
         // 1. Elements (old u and v).
         self.element_pass::<MEM, KV>();
@@ -798,6 +822,8 @@ impl Simulator {
         let bit_changed = self.bit_step::<KV>(&mut sums);
         sums.changed |= bit_changed;
 
+        // The hook force applied: the line's at the new time.
+        let hook = hook - implicit * (self.v[0] - v0_old);
         // The hook's work is the input; the weights' (-W at node 0) is in the stored energy.
         let hook_vc = 0.5 * (v0_old + self.v[0]);
         self.w_hook += dt * hook * hook_vc;
