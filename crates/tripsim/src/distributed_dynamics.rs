@@ -138,6 +138,12 @@ pub enum DistributedRunError {
     Mesh(#[from] DistributedError),
     #[error("time step must be positive and finite, got {0} s")]
     InvalidTimeStep(f64),
+    #[error(
+        "model.time_step: {dt_s} s is above the stable step of the explicit scheme on this \
+         mesh, {stable_s:.4e} s (the Courant step of its elements); give at most that, or \
+         leave model.time_step out for the simulator's own step"
+    )]
+    TimeStepAboveStable { dt_s: f64, stable_s: f64 },
     #[error("{0}")]
     Simulation(SimulationError),
 }

@@ -634,9 +634,9 @@ fn pause_and_resume_are_bit_identical() {
     let mut s = paper();
     s.solver.duration_s = 6.0;
     let go = |pieces: &[f64]| {
-        let (mut sim, steps) =
+        let (mut sim, _) =
             run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
-        let mut rec = StandardRecorder::new(steps, 1, &sim.model().element_static_force_n);
+        let mut rec = StandardRecorder::at_interval(0.01, 1, &sim.model().element_static_force_n);
         for &t in pieces {
             sim.advance(t, &mut rec).unwrap();
             let h = sim.model().hoist.clone();
@@ -645,8 +645,9 @@ fn pause_and_resume_are_bit_identical() {
         let energy = sim.energy();
         (rec.into_record(), sim.displacements_m().to_vec(), energy)
     };
-    let (a, ua, ea) = go(&[6.0]);
-    let (b, ub, eb) = go(&[0.37, 1.0, 1.0004, 2.9, 3.1, 6.0]);
+    // The row at 6 s is interpolated from the instants about it: run past it.
+    let (a, ua, ea) = go(&[6.003]);
+    let (b, ub, eb) = go(&[0.37, 1.0, 1.0004, 2.9, 3.1, 6.003]);
     assert_eq!(ua, ub);
     assert_eq!(ea, eb);
     assert_eq!(a.trace, b.trace);
@@ -664,14 +665,15 @@ fn pause_and_resume_are_bit_identical() {
 fn wide_and_baseline_steps_give_the_same_run() {
     let s = paper();
     let go = |baseline: bool| {
-        let (mut sim, steps) =
+        let (mut sim, _) =
             run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
         if baseline {
             sim.use_baseline_step();
         }
         let wide = sim.uses_wide_vectors();
-        let mut rec = StandardRecorder::new(steps, 1, &sim.model().element_static_force_n);
-        sim.advance(s.solver.duration_s, &mut rec).unwrap();
+        let mut rec = StandardRecorder::at_interval(0.01, 1, &sim.model().element_static_force_n);
+        // The row at the end is interpolated from the instants about it: run past it.
+        sim.advance(s.solver.duration_s + 0.003, &mut rec).unwrap();
         let energy = sim.energy();
         (
             wide,
@@ -968,4 +970,109 @@ fn platform_on_the_line_converges_to_its_analytic_frequency() {
     }
     assert!((w_coarse / scheme - 1.0).abs() < 0.01);
     assert!((w_fine / omega - 1.0).abs() < 1e-4);
+}
+
+/// The step the simulator takes is the pipe's Courant step whatever the drilling line and
+/// the output interval, and a 0.5 m/s velocity step then crosses 10 m elements as the
+/// continuum front, A sqrt(E rho) dv.
+///
+/// A stiff short line (12 lines, 1000 GPa, 3 m to the crown: k = 144 x 1e12 Pa x
+/// 4.88e-4 m^2 / 96 m = 7.3e11 N/m on the 30 t platform) used to bring the step down to
+/// 1.0 ms on 10 m elements (h / c = 2.1 ms); and an output interval of 0.01 s, 5.16 of the
+/// plain pipe's Courant steps 10 m / 5135 m/s = 1.947 ms, used to cut it to 1.667 ms
+/// (Courant number 0.86). The step is now [`run::COURANT_FRACTION`] of the elements'
+/// bound in both cases. The plain string's front at 2245 m (the kicked platform of
+/// [`velocity_step_response`], no damping) on the simulator's step rises 10-90 % in
+/// 1.56 ms, within two steps, overshoots the impedance force by 0.06 % (asserted: below
+/// 2 %; at 0.995 of the Courant step it would be 17 %, at 1.0 ms 27 %) and its plateau is
+/// within 0.1 % of it.
+#[test]
+fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
+    let paper_step = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let s = Scenario::from_toml_str_with_overrides(PAPER, &sets).unwrap();
+        let (sim, _) = run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01)
+            .unwrap();
+        let m = sim.model();
+        // The elements' own Courant step h / c_U (c_U from the unrelaxed stiffness).
+        let courant = (0..m.element_count())
+            .map(|e| {
+                m.element_length_m[e]
+                    / (m.unrelaxed_stiffness_n_m(e) * m.element_length_m[e]
+                        / (m.element_mass_kg[e] / m.element_length_m[e]))
+                        .sqrt()
+            })
+            .fold(f64::INFINITY, f64::min);
+        (sim.time_step_s(), courant)
+    };
+    let (dt_default, courant) = paper_step(&[]);
+    let (dt_stiff, _) = paper_step(&[
+        "rig.lines_strung=12",
+        "rig.line_modulus=\"1000 GPa\"",
+        "rig.crown_to_block=\"3 m\"",
+        "hoist.travel=\"2.5 m\"",
+        "hoist.ramp_up=\"1 s\"",
+        "hoist.ramp_down=\"1 s\"",
+    ]);
+    eprintln!(
+        "paper case, 10 m elements: step {dt_default:.4e} s, stiff short line {dt_stiff:.4e} s, \
+         elements' Courant step {courant:.4e} s"
+    );
+    assert_eq!(dt_stiff, dt_default);
+    assert!((dt_default / courant - run::COURANT_FRACTION).abs() < 1e-9);
+
+    // The plain string kicked to 0.5 m/s, on the simulator's own step for a 0.01 s output.
+    let mut s = plain_string(0.0);
+    s.rig.topdrive_mass_kg = 1e9;
+    s.rig.block_mass_kg = 0.0;
+    s.rig.hook_mass_kg = 0.0;
+    let mesh = Mesh::ElementLength(10.0);
+    let (probe_sim, _) = run::simulator(s.system(), &settings(mesh), 0.01).unwrap();
+    let dt = probe_sim.time_step_s();
+    let w = probe_sim.model().static_hook_load_n;
+    let p = STEP_SPEED_M_S * probe_sim.model().node_mass_kg[0] / dt;
+    s.hoist = HoistInput::Force {
+        table: vec![
+            (0.0, w + p),
+            (0.5 * dt, w + p),
+            (0.5 * dt * 1.000001, w),
+            (100.0, w),
+        ],
+    };
+    let (mut sim, _) = run::simulator(s.system(), &settings(mesh), 0.01).unwrap();
+    assert_eq!(sim.time_step_s(), dt);
+    let depths = sim.model().element_depths_m();
+    let element = (0..depths.len())
+        .min_by(|&a, &b| (depths[a] - 2250.0).abs().total_cmp(&(depths[b] - 2250.0).abs()))
+        .unwrap();
+    let depth = depths[element];
+    let l = sim.model().bit_depth_m();
+    let c = plain_string_wave_speed_m_s(&s);
+    let h_over_c = 10.0 / c;
+    let mut probe = ElementProbe {
+        element,
+        t: Vec::new(),
+        force: Vec::new(),
+        top_speed: Vec::new(),
+    };
+    sim.advance((2.0 * l - depth) / c - 0.02, &mut probe).unwrap();
+    let window = long_window_s(depth, l, c);
+    let fr = front(&probe.t, &probe.force, window);
+    let dv = window_mean(&probe.t, &probe.top_speed, window);
+    let expect = plain_string_impedance_n_s_m(&s) * dv;
+    let peak = probe.force.iter().fold(0.0f64, |a, &f| a.max(f));
+    eprintln!(
+        "front at {depth:.0} m on the simulator's step {dt:.4e} s (h/c = {h_over_c:.4e} s): \
+         rise {:.2} ms, peak {:.1} N, plateau {:.1} N, A sqrt(E rho) dv = {expect:.1} N: \
+         overshoot {:+.2} %, plateau {:+.3} %",
+        fr.rise_s * 1e3,
+        peak,
+        fr.plateau_n,
+        100.0 * (peak / expect - 1.0),
+        100.0 * (fr.plateau_n / expect - 1.0)
+    );
+    assert!((dt / h_over_c - run::COURANT_FRACTION).abs() < 1e-6);
+    assert!(fr.rise_s <= 2.0 * dt, "{}", fr.rise_s);
+    assert!(peak / expect - 1.0 < 0.02);
+    assert!((fr.plateau_n / expect - 1.0).abs() < 0.001);
 }

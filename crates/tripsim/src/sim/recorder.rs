@@ -290,13 +290,22 @@ pub struct RunRecord {
     pub element_force_n: Vec<Vec<f64>>,
 }
 
-/// Rows every `steps_per_row` instants (instant 0 included), a row of element forces every
+/// Rows every `steps_per_row` instants (instant 0 included), or at every multiple of an
+/// output interval that need not be a whole number of steps ([`StandardRecorder::at_interval`]:
+/// a row between two instants is interpolated linearly between them, as the two-mass
+/// simulator's rows are between its solver instants), a row of element forces every
 /// `rows_per_force_row` rows, and the extremes and force envelopes at every instant.
 #[derive(Clone, Debug)]
 pub struct StandardRecorder {
     steps_per_row: u64,
+    /// Rows at the multiples of this interval instead (s), when set.
+    interval_s: Option<f64>,
     rows_per_force_row: usize,
     rows: usize,
+    /// The instant before the next row's time, its contacts and (for a row of element
+    /// forces) its element forces, dynamic part.
+    before: Option<(Instant, ContactForces)>,
+    before_forces: Vec<f64>,
     record: RunRecord,
 }
 
@@ -305,8 +314,11 @@ impl StandardRecorder {
     pub fn new(steps_per_row: u64, rows_per_force_row: usize, static_force_n: &[f64]) -> Self {
         Self {
             steps_per_row: steps_per_row.max(1),
+            interval_s: None,
             rows_per_force_row: rows_per_force_row.max(1),
             rows: 0,
+            before: None,
+            before_forces: Vec::new(),
             record: RunRecord {
                 trace: Trace::default(),
                 extremes: Extremes::default(),
@@ -320,6 +332,14 @@ impl StandardRecorder {
         }
     }
 
+    /// Rows at t = k `interval_s` (k = 0, 1, ...), whatever the step: a row that falls
+    /// between two instants is interpolated linearly between them.
+    pub fn at_interval(interval_s: f64, rows_per_force_row: usize, static_force_n: &[f64]) -> Self {
+        let mut r = Self::new(1, rows_per_force_row, static_force_n);
+        r.interval_s = Some(interval_s);
+        r
+    }
+
     pub fn record(&self) -> &RunRecord {
         &self.record
     }
@@ -328,26 +348,118 @@ impl StandardRecorder {
         self.record
     }
 
-    fn row(&mut self, sim: &Simulator, i: &Instant) {
-        let m = sim.model();
+    fn contacts(sim: &Simulator, i: &Instant) -> ContactForces {
         let (guide_n, wall_n, mud_n) = sim.contact_totals_n();
-        let contacts = ContactForces {
+        ContactForces {
             guide_n,
             wall_n,
             mud_n: mud_n + i.swab_force_n,
-        };
-        push_row(&mut self.record.trace, i, &contacts);
+        }
+    }
+
+    fn row(&mut self, sim: &Simulator, i: &Instant) {
+        let contacts = Self::contacts(sim, i);
+        self.push(i, &contacts, sim.element_dynamic_forces_n(), None, &sim.model().element_static_force_n);
+    }
+
+    /// Push a row; with `before` (the earlier instant's element forces and the weight of
+    /// the later one) the element forces are interpolated.
+    fn push(
+        &mut self,
+        i: &Instant,
+        contacts: &ContactForces,
+        forces: &[f64],
+        before: Option<f64>,
+        static_force_n: &[f64],
+    ) {
+        push_row(&mut self.record.trace, i, contacts);
         if self.rows % self.rows_per_force_row == 0 {
             self.record.force_times_s.push(i.t_s);
-            self.record.element_force_n.push(
-                sim.element_dynamic_forces_n()
+            let row = match before {
+                None => forces.iter().zip(static_force_n).map(|(d, s)| d + s).collect(),
+                Some(w) => forces
                     .iter()
-                    .zip(&m.element_static_force_n)
-                    .map(|(d, s)| d + s)
+                    .zip(&self.before_forces)
+                    .zip(static_force_n)
+                    .map(|((b, a), s)| a + w * (b - a) + s)
                     .collect(),
-            );
+            };
+            self.record.element_force_n.push(row);
         }
         self.rows += 1;
+    }
+
+    /// Rows at the multiples of `interval` up to instant `i`, and the instant kept when
+    /// the next row falls before the next instant.
+    fn rows_at_interval(&mut self, sim: &Simulator, i: &Instant, interval: f64) {
+        let dt = sim.time_step_s();
+        let tol = 1e-9 * dt;
+        let statics = &sim.model().element_static_force_n;
+        loop {
+            let t_row = self.rows as f64 * interval;
+            if i.t_s < t_row - tol {
+                break;
+            }
+            let contacts = Self::contacts(sim, i);
+            let forces = sim.element_dynamic_forces_n();
+            match self.before {
+                Some((a, ca)) if i.t_s - t_row > tol && t_row > a.t_s => {
+                    let w = (t_row - a.t_s) / (i.t_s - a.t_s);
+                    let row = lerp_instant(&a, i, w, t_row);
+                    let c = ContactForces {
+                        guide_n: ca.guide_n + w * (contacts.guide_n - ca.guide_n),
+                        wall_n: ca.wall_n + w * (contacts.wall_n - ca.wall_n),
+                        mud_n: ca.mud_n + w * (contacts.mud_n - ca.mud_n),
+                    };
+                    self.push(&row, &c, forces, Some(w), statics);
+                }
+                _ => self.push(i, &contacts, forces, None, statics),
+            }
+        }
+        let t_next = self.rows as f64 * interval;
+        if t_next < i.t_s + dt - tol {
+            self.before = Some((*i, Self::contacts(sim, i)));
+            if self.rows % self.rows_per_force_row == 0 {
+                self.before_forces.clear();
+                self.before_forces
+                    .extend_from_slice(sim.element_dynamic_forces_n());
+            }
+        } else {
+            self.before = None;
+        }
+    }
+}
+
+/// The instant at time `t_s` between `a` and `b`, weight `w` of `b`: every value linear
+/// between them, the flags and the step of the nearer one.
+fn lerp_instant(a: &Instant, b: &Instant, w: f64, t_s: f64) -> Instant {
+    let l = |x: f64, y: f64| x + w * (y - x);
+    let near = if w < 0.5 { a } else { b };
+    Instant {
+        step: near.step,
+        t_s,
+        hook_load_n: l(a.hook_load_n, b.hook_load_n),
+        x_m: l(a.x_m, b.x_m),
+        y_m: l(a.y_m, b.y_m),
+        vx_m_s: l(a.vx_m_s, b.vx_m_s),
+        vy_m_s: l(a.vy_m_s, b.vy_m_s),
+        ax_m_s2: l(a.ax_m_s2, b.ax_m_s2),
+        ay_m_s2: l(a.ay_m_s2, b.ay_m_s2),
+        tension_top_n: l(a.tension_top_n, b.tension_top_n),
+        tension_bottom_n: l(a.tension_bottom_n, b.tension_bottom_n),
+        swab_force_n: l(a.swab_force_n, b.swab_force_n),
+        friction_pressure_pa: l(a.friction_pressure_pa, b.friction_pressure_pa),
+        inertial_pressure_pa: l(a.inertial_pressure_pa, b.inertial_pressure_pa),
+        bottom_hole_pressure_pa: l(a.bottom_hole_pressure_pa, b.bottom_hole_pressure_pa),
+        equivalent_mud_weight_kg_m3: l(
+            a.equivalent_mud_weight_kg_m3,
+            b.equivalent_mud_weight_kg_m3,
+        ),
+        top_stuck: near.top_stuck,
+        bit_stuck: near.bit_stuck,
+        bit_gel_broken: near.bit_gel_broken,
+        command_m: l(a.command_m, b.command_m),
+        contacts: None,
     }
 }
 
@@ -364,8 +476,13 @@ impl Recorder for StandardRecorder {
             &mut r.force_min_n,
             &mut r.force_min_time_s,
         );
-        if i.step % self.steps_per_row == 0 {
-            self.row(sim, i);
+        match self.interval_s {
+            Some(interval) => self.rows_at_interval(sim, i, interval),
+            None => {
+                if i.step % self.steps_per_row == 0 {
+                    self.row(sim, i);
+                }
+            }
         }
     }
 }

@@ -12,10 +12,16 @@ use crate::simulation::{SimulationError, Summary};
 use crate::system::DrillingSystem;
 use crate::two_mass::TwoMass;
 
-/// The default step as a fraction of the stable step: close to the Courant step (where a
-/// uniform bar's waves travel one element per step without dispersion) with a margin for
-/// rounding in the stability bound.
-pub const COURANT_FRACTION: f64 = 0.995;
+/// The default step as a fraction of the stable step: the Courant step itself (where a
+/// uniform bar's waves travel one element per step without dispersion), short of it by a
+/// margin for rounding only. The elements' bound is strict for a finite string (its
+/// largest eigenvalue lies below the largest element's), and the mud's drag, taken at
+/// each element's mean velocity, does not act on the mode at that bound (neighbouring
+/// nodes in opposition). Any shortfall costs sharpness: below the Courant step the
+/// lumped-mass front disperses into an Airy-like ringing (on 10 m elements at 2250 m,
+/// 0.995 of it overshoots the impedance force by 17 % undamped, 0.9999 by 4 %, this
+/// fraction by 0.06 %).
+pub const COURANT_FRACTION: f64 = 0.999999;
 
 /// Chunks of a run between progress reports.
 const PROGRESS_CHUNKS: usize = 100;
@@ -35,26 +41,32 @@ impl From<SimError> for DistributedRunError {
 }
 
 /// The simulator of a drilling system on `settings.mesh` with its step:
-/// `settings.time_step_s`, or [`COURANT_FRACTION`] of the stable step, reduced so that
-/// `output_interval_s` is a whole number of steps. Returns the simulator and the steps per
-/// output interval. The mass is lumped (the explicit scheme's); `settings.mass_model`
-/// applies to modal analysis only.
+/// `settings.time_step_s` (refused above the stable step, naming `model.time_step`), or
+/// [`COURANT_FRACTION`] of the stable step, whatever the output interval (the rows are
+/// interpolated between the instants, [`StandardRecorder::at_interval`]: a step shortened
+/// to divide the interval would lower the Courant number, and a wave front on the
+/// lumped-mass mesh disperses below the Courant step). Returns the simulator and the
+/// output interval in steps (not necessarily whole). The mass is lumped (the explicit
+/// scheme's, whose Courant step h / c is the largest the scheme allows: a consistent
+/// mass's is h / (c sqrt 3)); `settings.mass_model` applies to modal analysis only.
 pub fn simulator(
     s: DrillingSystem<'_>,
     settings: &DistributedSettings,
     output_interval_s: f64,
-) -> Result<(Simulator, u64), DistributedRunError> {
+) -> Result<(Simulator, f64), DistributedRunError> {
     let model = builder::build(s, settings.mesh)?;
     let limit = model.stable_time_step_s();
-    let dt_req = settings.time_step_s.unwrap_or(COURANT_FRACTION * limit);
-    if !(dt_req > 0.0 && dt_req.is_finite()) {
-        return Err(DistributedRunError::InvalidTimeStep(dt_req));
+    let dt = settings.time_step_s.unwrap_or(COURANT_FRACTION * limit);
+    if !(dt > 0.0 && dt.is_finite()) {
+        return Err(DistributedRunError::InvalidTimeStep(dt));
     }
-    let steps_per_out = ((output_interval_s / dt_req) * (1.0 - 1e-12))
-        .ceil()
-        .max(1.0) as u64;
-    let dt = output_interval_s / steps_per_out as f64;
-    Ok((Simulator::new(model, dt)?, steps_per_out))
+    if dt > limit * (1.0 + 1e-12) {
+        return Err(DistributedRunError::TimeStepAboveStable {
+            dt_s: dt,
+            stable_s: limit,
+        });
+    }
+    Ok((Simulator::new(model, dt)?, output_interval_s / dt))
 }
 
 /// Run a drilling system on the distributed string from rest for `solver`'s duration and
@@ -66,18 +78,19 @@ pub fn distributed(
     progress: &mut dyn FnMut(f64),
 ) -> Result<DistributedRun, DistributedRunError> {
     let dt_out = solver.output_interval_s;
-    let (mut sim, steps_per_out) = simulator(s, settings, dt_out)?;
+    let (mut sim, _) = simulator(s, settings, dt_out)?;
     let n_out = (solver.duration_s / dt_out * (1.0 + 1e-12)).floor() as usize;
     let ne = sim.model().element_count();
     let rows_per_force = ((n_out + 1) * ne).div_ceil(MAX_FORCE_VALUES).max(1);
-    let mut rec = StandardRecorder::new(
-        steps_per_out,
-        rows_per_force,
-        &sim.model().element_static_force_n,
-    );
+    let mut rec =
+        StandardRecorder::at_interval(dt_out, rows_per_force, &sim.model().element_static_force_n);
     let t_end = n_out as f64 * dt_out;
+    // The last row's time is an instant or lies before one: the run ends at the first
+    // instant at or after it.
+    let dt = sim.time_step_s();
+    let last_instant = (t_end / dt * (1.0 - 1e-12)).ceil() * dt;
     for k in 1..=PROGRESS_CHUNKS {
-        let until = t_end * k as f64 / PROGRESS_CHUNKS as f64;
+        let until = last_instant * k as f64 / PROGRESS_CHUNKS as f64;
         sim.advance(until, &mut rec)?;
         progress(k as f64 / PROGRESS_CHUNKS as f64);
     }
