@@ -316,7 +316,14 @@ fn check(input: &Input, json: bool) -> Result<()> {
     let (file, name) = input.load_file()?;
     // The two-mass model's derived quantities need the run tables; the string and mud
     // part does not.
-    let run = file.clone().into_run().ok();
+    let run = match file.clone().into_run() {
+        Ok(s) => Some(s),
+        // A fixed step above the stable one is refused here as by `run`.
+        Err(e) if e.key == "model.time_step" => {
+            return Err(anyhow::anyhow!("invalid scenario {name}: {e}"))
+        }
+        Err(_) => None,
+    };
     let derived = run.as_ref().map(|sc| sc.two_mass().report(sc.system()));
     let gel = tripsim::trip_speeds::gel_breaking(file.wellbore());
     if json {

@@ -520,22 +520,24 @@ fn continuum_bar_carries_the_impedance_step_and_the_body_wavefront() {
 
 /// Under the default damping (general steel's loss factor, no Kelvin-Voigt term) the front
 /// at mid-depth (2255 m) on 10 m elements rises 10-90 % within 15 ms, and its plateau is
-/// the impedance force A sqrt(E rho) dv within 0.5 %, arriving at depth/c within three
-/// steps. The undamped explicit front (Courant number 0.995) rises in 3.1 ms, within two
-/// steps.
+/// the impedance force A sqrt(E rho) dv within 0.5 %, arriving with the continuum front of
+/// the body within half a step. The undamped explicit front (at the Courant step,
+/// [`run::COURANT_FRACTION`]) rises in 1.56 ms, within one step, and arrives at depth/c
+/// within one step.
 ///
-/// The damped rise (10.5 ms) is the material's: the continuum solution of the same body
+/// The damped rise (10.9 ms) is the material's: the continuum solution of the same body
 /// ([`ContinuumBar`], plateau over the same window) rises in 11.6 ms there, and the scheme
 /// converges to it ([`damped_front_is_the_continuum_front_of_the_material`]). On 10 m
 /// elements the simulated rise is shorter than the continuum's (asserted: below it, and
 /// within 15 %), not broader: the mesh rounds the body's jump (the 10 % level is crossed
-/// 0.8 ms earlier) and its ringing behind the jump crosses 90 % 1.9 ms before the
-/// material's slow relaxation does, so the mesh's 3.1 ms do not add in quadrature (that
-/// would give 12.0 ms). Its half height is 1.2 ms behind the continuum's (asserted: one
-/// step), the mesh's lag of the jump's high frequencies; both arrive before depth/c (the
-/// continuum by 6.3 ms: the body's dispersion). A rise within 1.5 times the undamped one
-/// (4.6 ms) is below the material's own rise, so no scheme that keeps this loss factor
-/// over the band can give it (docs/model.md, section 15).
+/// 0.5 ms earlier) and its ringing behind the jump crosses 90 % 1.2 ms before the
+/// material's slow relaxation does, so the mesh's 1.56 ms do not add in quadrature (that
+/// would give 11.7 ms). Its half height is 0.49 ms behind the continuum's (asserted: half
+/// a step; at 0.995 of the Courant step it was 1.2 ms), the mesh's lag of the jump's high
+/// frequencies; both arrive before depth/c, the continuum by 6.3 ms (the body's
+/// dispersion: the reference is the continuum, not depth/c). A rise within 1.5 times the
+/// undamped one (2.3 ms) is below the material's own rise, so no scheme that keeps this
+/// loss factor over the band can give it (docs/model.md, section 15).
 #[test]
 fn velocity_step_front_stays_sharp_under_the_default_damping() {
     let (undamped, expect0, _) = velocity_step(0.0);
@@ -570,14 +572,13 @@ fn velocity_step_front_stays_sharp_under_the_default_damping() {
     );
     let dt = 10.0 / c;
     assert!(damped.rise_s <= 0.015, "{}", damped.rise_s);
-    assert!(undamped.rise_s <= 2.0 * dt, "{}", undamped.rise_s);
+    assert!(undamped.rise_s <= 1.0 * dt, "{}", undamped.rise_s);
     assert!((damped.plateau_n / expect - 1.0).abs() < 0.005);
     assert!((undamped.plateau_n / expect0 - 1.0).abs() < 0.001);
-    assert!((damped.arrival_s - depth / c).abs() <= 3.0 * dt);
     assert!((undamped.arrival_s - depth / c).abs() <= 1.0 * dt);
     assert!(damped.rise_s < continuum.rise_s);
     assert!(damped.rise_s > 0.85 * continuum.rise_s);
-    assert!((damped.arrival_s - continuum.arrival_s).abs() <= r.dt_s);
+    assert!((damped.arrival_s - continuum.arrival_s).abs() <= 0.5 * r.dt_s);
 }
 
 fn settings(mesh: Mesh) -> DistributedSettings {
@@ -1075,4 +1076,25 @@ fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
     assert!(fr.rise_s <= 2.0 * dt, "{}", fr.rise_s);
     assert!(peak / expect - 1.0 < 0.02);
     assert!((fr.plateau_n / expect - 1.0).abs() < 0.001);
+}
+
+/// A fixed `model.time_step` above the stable step is refused when the scenario is
+/// validated, naming the key, the value and the stable step (2.054 ms on the paper case's
+/// 10 m elements: 10 m / sqrt(E A_U / m) with the unrelaxed stiffness); one below it is
+/// accepted.
+#[test]
+fn a_fixed_step_above_the_stable_step_is_refused_up_front() {
+    let with = |dt: &str| {
+        let sets = vec![
+            "model.kind=\"distributed\"".to_string(),
+            format!("model.time_step=\"{dt}\""),
+        ];
+        Scenario::from_toml_str_with_overrides(PAPER, &sets)
+    };
+    let e = with("1 s").unwrap_err();
+    eprintln!("{e}");
+    assert_eq!(e.key, "model.time_step");
+    assert!(e.reason.starts_with("1 s is above the stable step"), "{e}");
+    assert!(e.reason.contains("0.002054 s"), "{e}");
+    assert!(with("2 ms").is_ok());
 }

@@ -161,7 +161,7 @@ impl ScenarioFile {
             ));
         }
         let missing = "checked above";
-        Ok(Scenario {
+        let s = Scenario {
             well: self.well,
             string: self.string,
             mud: self.mud,
@@ -172,7 +172,9 @@ impl ScenarioFile {
             solver: self.solver.expect(missing),
             model: self.model,
             trip: self.trip,
-        })
+        };
+        validate::model::check_time_step(&s)?;
+        Ok(s)
     }
 }
 

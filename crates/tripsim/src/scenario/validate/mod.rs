@@ -6,7 +6,7 @@
 mod damping;
 mod friction;
 mod hoist;
-mod model;
+pub(super) mod model;
 mod mud;
 mod overrides;
 mod rig;

@@ -107,3 +107,35 @@ pub(super) fn validate_model(
         )),
     }
 }
+
+/// A fixed `model.time_step` at most the explicit scheme's stable step on the scenario's
+/// mesh ([`crate::model::StringModel::stable_time_step_s`]): refused before any run, with
+/// the value and the stable step. A mesh that cannot be built is left to the run, which
+/// reports it with its own key.
+pub(crate) fn check_time_step(s: &Scenario) -> Result<(), ScenarioError> {
+    let ModelKind::Distributed {
+        mesh,
+        time_step_s: Some(dt),
+        ..
+    } = &s.model
+    else {
+        return Ok(());
+    };
+    let Ok(model) = crate::model::builder::build(s.system(), *mesh) else {
+        return Ok(());
+    };
+    let stable = model.stable_time_step_s();
+    if *dt > stable * (1.0 + 1e-12) {
+        return Err(ScenarioError::new(
+            "model.time_step",
+            format!(
+                "{} is above the stable step of the explicit scheme on this mesh, {} (the \
+                 Courant step h / c of its shortest-transit element); give at most that, or \
+                 leave model.time_step out for the simulator's own step",
+                crate::units::format_si(*dt, Dimension::Time),
+                crate::units::format_si(stable, Dimension::Time)
+            ),
+        ));
+    }
+    Ok(())
+}
