@@ -1098,3 +1098,81 @@ fn a_fixed_step_above_the_stable_step_is_refused_up_front() {
     assert!(e.reason.contains("0.002054 s"), "{e}");
     assert!(with("2 ms").is_ok());
 }
+
+/// The two-mass model with the bit on bottom refuses a ramp short enough for its mass
+/// coupling to push the BHA into the rock (it used to stop at 1.16 s with "the bit
+/// reached the bottom of the hole" for a 0.3 s ramp), naming the key, the value and the
+/// shortest ramp 2 v (M/6) / S; at that shortest ramp the two-mass run goes to its end (the
+/// bound is sufficient), and the distributed string takes the 0.3 s ramp.
+#[test]
+fn two_mass_on_bottom_refuses_a_ramp_its_coupling_cannot_take() {
+    let with = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        Scenario::from_toml_str_with_overrides(PAPER, &sets)
+    };
+    let e = with(&["hoist.ramp_up=\"0.3 s\""]).unwrap_err();
+    eprintln!("{e}");
+    assert_eq!(e.key, "hoist.ramp_up");
+    assert!(e.reason.starts_with("0.3 s at 0.7 m/s is too short"), "{e}");
+    assert!(e.reason.contains("model.kind = \"distributed\""), "{e}");
+    let e = with(&[
+        "hoist.speed=\"3 m/s\"",
+        "hoist.ramp_up=\"1 s\"",
+        "hoist.ramp_down=\"1 s\"",
+    ])
+    .unwrap_err();
+    assert_eq!(e.key, "hoist.ramp_up");
+    // The shortest ramp, by hand from the model's own coupling and contact.
+    let s = paper();
+    let two = s.two_mass();
+    let shortest = 2.0 * 0.7 * (two.pipe_mass_kg / 6.0) / two.bha_contact(false).static_limit_n;
+    eprintln!("shortest ramp at 0.7 m/s: {shortest:.3} s");
+    assert!(shortest > 0.3 && shortest < 4.0);
+    let at_limit = with(&[&format!("hoist.ramp_up=\"{:.4} s\"", shortest * 1.001)]).unwrap();
+    tripsim::simulation::simulate(at_limit.system(), &at_limit.solver, &mut |_| {})
+        .expect("the two-mass run at the shortest ramp goes to its end");
+    // Off bottom, or on the distributed string, the short ramp is accepted.
+    assert!(with(&["hoist.ramp_up=\"0.3 s\"", "well.bit_depth=\"4400 m\""]).is_ok());
+    let r = run_paper_with(&["model.kind=\"distributed\"", "hoist.ramp_up=\"0.3 s\""]);
+    assert!(r.is_ok(), "{r:?}");
+}
+
+/// The bit pressure with every node at rest after the pull (the default case on 10 m
+/// elements, 50 s): the holding forces are put on the dry contacts first and on the gel
+/// only beyond them, so what remains is the pressure the gel holds for the part of the
+/// string's residual force that friction cannot (-9.7 kPa here; it used to be -400 kPa,
+/// the holding force shared with the gel in proportion to the static limits). It is a
+/// function of the holding forces, so re-forming the gel at rest (as a trip does after a
+/// connection) leaves it unchanged at the next instant (it used to jump with the gel's
+/// share of the limit).
+#[test]
+fn bit_pressure_at_rest_is_only_what_the_gel_holds_beyond_friction() {
+    let s = paper();
+    let at_rest = || {
+        let (mut sim, _) =
+            run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
+        sim.advance(50.0, &mut ()).unwrap();
+        assert!(sim.at_rest(), "the string is at rest at 50 s");
+        sim
+    };
+    let mut kept = at_rest();
+    let p0 = kept.last_instant().friction_pressure_pa;
+    let mut reformed = at_rest();
+    reformed.reform_gel();
+    // The next instant (later, a node whose broken gel's limit the relaxing residual
+    // force exceeds may slip where the re-formed gel holds it: a different state).
+    let next = 50.0 + 1.5 * kept.time_step_s();
+    kept.advance(next, &mut ()).unwrap();
+    reformed.advance(next, &mut ()).unwrap();
+    assert!(kept.at_rest() && reformed.at_rest());
+    let (p_kept, p_reformed) = (
+        kept.last_instant().friction_pressure_pa,
+        reformed.last_instant().friction_pressure_pa,
+    );
+    eprintln!(
+        "bit pressure at rest: {p0:.1} Pa at 50 s; at the next instant {p_kept:.1} Pa, \
+         {p_reformed:.1} Pa with the gel re-formed at 50 s"
+    );
+    assert!(p0 < 0.0 && p0 > -50e3, "{p0}");
+    assert_eq!(p_kept, p_reformed);
+}

@@ -174,6 +174,7 @@ impl ScenarioFile {
             trip: self.trip,
         };
         validate::model::check_time_step(&s)?;
+        validate::model::check_two_mass_start(&s)?;
         Ok(s)
     }
 }

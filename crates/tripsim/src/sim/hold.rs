@@ -34,6 +34,7 @@ impl Simulator {
             nc.lim_k[i] = HOLD_LIMIT_N;
             nc.slip_dv[i] = self.dt * HOLD_LIMIT_N * nc.inv_mass[i];
             // The holding force is not the mud's: it adds nothing to the pressure.
+            nc.dry_s[i] = HOLD_LIMIT_N;
             nc.pc_s[i] = 0.0;
             nc.pc_k[i] = 0.0;
         } else {
@@ -55,7 +56,8 @@ impl Simulator {
         nc.lim_s[i] = c.static_limit_n(broken);
         nc.lim_k[i] = c.kinetic_n();
         nc.slip_dv[i] = self.dt * nc.lim_k[i] * nc.inv_mass[i];
-        nc.pc_s[i] = c.pressure_per_mud_force_pa_n * ratio(c.mud_static_n(broken), nc.lim_s[i]);
+        nc.dry_s[i] = c.guide_static_n + c.wall_static_n;
+        nc.pc_s[i] = c.pressure_per_mud_force_pa_n;
         nc.pc_k[i] = c.pressure_per_mud_force_pa_n * ratio(c.yield_n, nc.lim_k[i]);
     }
 

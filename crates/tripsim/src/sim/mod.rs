@@ -44,6 +44,21 @@
 //! static limit (the first instant with the kinetic force and the node moving over the step
 //! after it); a node that nothing holds (zero static limit) never breaks away.
 //!
+//! **The mud at rest.** A node at rest is held by a force anywhere up to its static limit,
+//! the sum of its dry contacts' (guide rails, wall friction) and the mud's (the gel, or
+//! the yield stress once broken); the model does not say how a holding force below the
+//! limit divides among them, and only the mud's part puts a pressure on the annulus. The
+//! simulator puts it on the dry contacts first and on the mud only beyond their limit:
+//! the pipe's wall shear on the mud is what strains the gel, and a node that has stopped
+//! does not strain it, so the gel takes load only when friction cannot hold the node
+//! (Coulomb friction takes any force up to its limit without motion). A pressure at the
+//! bit with every node at rest is then a trapped one: the gel holding the part of the
+//! string's residual elastic force that friction cannot, with the pressure that the
+//! annulus's wall shear implies (the node's share of the annulus's pressure drop per
+//! newton, [`crate::model::NodeContact::pressure_per_mud_force_pa_n`]). It is a function
+//! of the holding forces, not of the gel's state: re-forming the gel after a rest raises
+//! the static limits but changes neither the holding forces nor the pressure.
+//!
 //! **The rock** holds a bit resting on the bottom of the hole against any downward force
 //! (a unilateral support: the contacts take up to their static limit, the rock the rest,
 //! [`Simulator::bottom_reaction_n`]; the bit does not move, so the rock does no work).
@@ -192,7 +207,12 @@ struct NodeCoefs {
     lim_k: Vec<f64>,
     /// dt K / m: the velocity the kinetic force takes in a step.
     slip_dv: Vec<f64>,
-    /// Pressure at the bit per newton of contact force, stuck and sliding.
+    /// The dry contacts' static limit (guide rails and wall): a node at rest puts its
+    /// holding force on them first, on the mud only beyond it (module documentation, "The
+    /// mud at rest").
+    dry_s: Vec<f64>,
+    /// Pressure at the bit per newton of the mud's force on a node at rest, and per newton
+    /// of contact force on a sliding node.
     pc_s: Vec<f64>,
     pc_k: Vec<f64>,
 }
@@ -367,8 +387,8 @@ impl Simulator {
             node.lim_s.push(lim_s);
             node.lim_k.push(lim_k);
             node.slip_dv.push(dt_s * lim_k / m);
-            node.pc_s
-                .push(c.pressure_per_mud_force_pa_n * ratio(c.mud_static_n(false), lim_s));
+            node.dry_s.push(c.guide_static_n + c.wall_static_n);
+            node.pc_s.push(c.pressure_per_mud_force_pa_n);
             node.pc_k
                 .push(c.pressure_per_mud_force_pa_n * ratio(c.yield_n, lim_k));
         }
@@ -548,8 +568,9 @@ impl Simulator {
     }
 
     /// (guide, wall, mud) parts of node `i`'s contact force at the last instant: a stuck
-    /// node's holding force shared in proportion to the static limits, a sliding node's
-    /// kinetic parts.
+    /// node's holding force on its dry contacts first (shared in proportion to their
+    /// static limits), on the mud beyond them (module documentation, "The mud at rest"),
+    /// a sliding node's kinetic parts.
     pub fn contact_parts_n(&self, i: usize) -> (f64, f64, f64) {
         let c = &self.model.node_contact[i];
         let r = self.r[i];
@@ -559,12 +580,10 @@ impl Simulator {
             let d = -self.v[i].signum();
             (d * c.guide_kinetic_n, d * c.wall_kinetic_n, d * c.yield_n)
         } else if self.node.lim_s[i] > 0.0 {
-            let s = self.node.lim_s[i];
-            (
-                r * c.guide_static_n / s,
-                r * c.wall_static_n / s,
-                r * c.mud_static_n(self.gel_broken[i]) / s,
-            )
+            let dry = self.node.dry_s[i];
+            let mud = mud_share_at_rest(r, dry);
+            let share = |part: f64| if dry > 0.0 { (r - mud) * part / dry } else { 0.0 };
+            (share(c.guide_static_n), share(c.wall_static_n), mud)
         } else {
             (0.0, 0.0, 0.0)
         }
@@ -584,10 +603,13 @@ impl Simulator {
                 wall += d * c.wall_kinetic_n;
                 mud += d * c.yield_n;
             } else if lim_s[i] > 0.0 {
-                let share = r[i] / lim_s[i];
-                guide += share * c.guide_static_n;
-                wall += share * c.wall_static_n;
-                mud += share * c.mud_static_n(self.gel_broken[i]);
+                let dry = self.node.dry_s[i];
+                let m = mud_share_at_rest(r[i], dry);
+                if dry > 0.0 {
+                    guide += (r[i] - m) * c.guide_static_n / dry;
+                    wall += (r[i] - m) * c.wall_static_n / dry;
+                }
+                mud += m;
             }
         }
         (guide, wall, mud)
@@ -891,6 +913,7 @@ impl Simulator {
             &nc.mass_per_dt[..last],
             &nc.lim_s[..last],
             &nc.slip_dv[..last],
+            &nc.dry_s[..last],
             &nc.pc_s[..last],
             &nc.pc_k[..last],
             &mut self.u[..last],
@@ -943,12 +966,11 @@ impl Simulator {
         let vc = 0.5 * (vbo + vbn);
         sums.contact_power += ri * vc;
         sums.other_power += f_oth * vc;
-        sums.contact_pressure += ri
-            * if vbn == 0.0 {
-                nc.pc_s[last]
-            } else {
-                nc.pc_k[last]
-            };
+        sums.contact_pressure += if vbn == 0.0 {
+            mud_share_at_rest(ri, nc.dry_s[last]) * nc.pc_s[last]
+        } else {
+            ri * nc.pc_k[last]
+        };
         self.rock_n = rock;
         self.r[last] = ri;
         self.v[last] = vbn;
@@ -1103,11 +1125,7 @@ impl Simulator {
                     let c = self.model.node_contact[i];
                     let lim_s = c.static_limit_n(true);
                     self.node.lim_s[i] = lim_s;
-                    self.node.pc_s[i] = if lim_s > 0.0 {
-                        c.pressure_per_mud_force_pa_n * c.yield_n / lim_s
-                    } else {
-                        0.0
-                    };
+                    self.node.pc_s[i] = c.pressure_per_mud_force_pa_n;
                 }
             } else if !moving && !was_resting {
                 self.rest_since_s[i] = t;
@@ -1139,6 +1157,7 @@ fn node_pass<const KV: bool>(
     mass_per_dt: &[f64],
     lim_s: &[f64],
     slip_dv: &[f64],
+    dry_s: &[f64],
     pc_s: &[f64],
     pc_k: &[f64],
     u: &mut [f64],
@@ -1154,6 +1173,7 @@ fn node_pass<const KV: bool>(
     let (k_above, k_below) = (&viscous[..len], &viscous[1..=len]);
     let (inv_mass, mass_per_dt, lim_s) = (&inv_mass[..len], &mass_per_dt[..len], &lim_s[..len]);
     let (slip_dv, pc_s, pc_k) = (&slip_dv[..len], &pc_s[..len], &pc_k[..len]);
+    let dry_s = &dry_s[..len];
     let (u, v, r) = (&mut u[..len], &mut v[..len], &mut r[..len]);
     let (cp, op, pp) = (
         &mut contact_power[..len],
@@ -1186,7 +1206,11 @@ fn node_pass<const KV: bool>(
         // compiler from vectorising it).
         cp[i] = ri * vc;
         op[i] = other * vc;
-        pp[i] = ri * if vn == 0.0 { pc_s[i] } else { pc_k[i] };
+        pp[i] = if vn == 0.0 {
+            mud_share_at_rest(ri, dry_s[i]) * pc_s[i]
+        } else {
+            ri * pc_k[i]
+        };
         r[i] = ri;
         v[i] = vn;
         u[i] += dt * vn;
@@ -1197,6 +1221,13 @@ fn node_pass<const KV: bool>(
         other_power: lane_sum(op),
         contact_pressure: lane_sum(pp),
     }
+}
+
+/// The mud's part of a node's holding force `r` at rest: what its dry contacts (static
+/// limit `dry`) cannot hold (module documentation, "The mud at rest").
+#[inline(always)]
+fn mud_share_at_rest(r: f64, dry: f64) -> f64 {
+    r - r.max(-dry).min(dry)
 }
 
 /// The element pass: elastic and memory-variable forces of every element from the old

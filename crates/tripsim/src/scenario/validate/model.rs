@@ -139,3 +139,69 @@ pub(crate) fn check_time_step(s: &Scenario) -> Result<(), ScenarioError> {
     }
     Ok(())
 }
+
+/// The two-mass model with the bit on bottom: refused when the block's ramp can push the
+/// BHA into the rock through the model's mass coupling.
+///
+/// With the linear shape function the pipe's mass couples the two bodies by M/6 (the
+/// consistent mass matrix [M/3 M/6; M/6 M/3], [`crate::two_mass`]): while the BHA is held
+/// its contact must take R_y = (M/6) x'' - F_string, so a platform accelerating upward at
+/// x'' pushes the BHA down by (M/6) x'' at once, before any wave could reach it (the
+/// pipe's transit L / c, 0.92 s for 4350 m). The string force F_string = k (x - y) only
+/// builds up with the platform's travel, so at the start the BHA slides down when
+/// (M/6) x'' exceeds its static limit S (wall friction plus the gel), and with the bit on
+/// bottom it has nowhere to go. The platform on the drilling line answers a step in the
+/// command's acceleration a = v / t_ramp as an oscillator, x'' = a (1 - cos w t), up to
+/// 2 a; so the start is within the model only if 2 a (M/6) <= S, i.e.
+/// t_ramp >= 2 v (M/6) / S. Pulling out, the ramp up accelerates the platform upward;
+/// running in, the ramp down does. The finite-element string (`model.kind =
+/// "distributed"`) carries the pull down the pipe as a wave and holds a bit on bottom on
+/// the rock.
+pub(crate) fn check_two_mass_start(s: &Scenario) -> Result<(), ScenarioError> {
+    if !matches!(s.model, ModelKind::TwoMass) {
+        return Ok(());
+    }
+    let HoistInput::BlockSpeed {
+        speed_m_s,
+        ramp_up_s,
+        ramp_down_s,
+        ..
+    } = s.hoist
+    else {
+        return Ok(());
+    };
+    let on_bottom =
+        s.well.hole_depth_m - s.well.depth_m <= crate::simulation::BIT_DEPTH_ALLOWANCE_M;
+    if !on_bottom || speed_m_s == 0.0 {
+        return Ok(());
+    }
+    let (key, ramp_s) = if speed_m_s > 0.0 {
+        ("hoist.ramp_up", ramp_up_s)
+    } else {
+        ("hoist.ramp_down", ramp_down_s)
+    };
+    let two = crate::two_mass::TwoMass::new(s.system());
+    let coupling_kg = two.mass_matrix().1;
+    let held_n = two.bha_contact(false).static_limit_n;
+    let shortest_s = 2.0 * speed_m_s.abs() * coupling_kg / held_n;
+    if ramp_s < shortest_s {
+        let t = |v: f64| crate::units::format_si(v, Dimension::Time);
+        return Err(ScenarioError::new(
+            key,
+            format!(
+                "{} at {} m/s is too short for the two-mass model with the bit on bottom: \
+                 its mass coupling M/6 = {} kg pushes the BHA down by M/6 times the \
+                 platform's acceleration (up to twice the command's, v / ramp) before any \
+                 wave reaches it, and its contact holds {} N, so the ramp must last at \
+                 least 2 v (M/6) / S = {}; lengthen the ramp, or use model.kind = \
+                 \"distributed\", whose string carries the pull down as a wave",
+                t(ramp_s),
+                crate::units::format_number(speed_m_s.abs()),
+                crate::units::format_number(coupling_kg.round()),
+                crate::units::format_number(held_n.round()),
+                t(shortest_s)
+            ),
+        ));
+    }
+    Ok(())
+}
