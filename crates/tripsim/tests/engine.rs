@@ -992,8 +992,8 @@ fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
     let paper_step = |sets: &[&str]| {
         let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
         let s = Scenario::from_toml_str_with_overrides(PAPER, &sets).unwrap();
-        let (sim, _) = run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01)
-            .unwrap();
+        let (sim, _) =
+            run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
         let m = sim.model();
         // The elements' own Courant step h / c_U (c_U from the unrelaxed stiffness).
         let courant = (0..m.element_count())
@@ -1044,7 +1044,11 @@ fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
     assert_eq!(sim.time_step_s(), dt);
     let depths = sim.model().element_depths_m();
     let element = (0..depths.len())
-        .min_by(|&a, &b| (depths[a] - 2250.0).abs().total_cmp(&(depths[b] - 2250.0).abs()))
+        .min_by(|&a, &b| {
+            (depths[a] - 2250.0)
+                .abs()
+                .total_cmp(&(depths[b] - 2250.0).abs())
+        })
         .unwrap();
     let depth = depths[element];
     let l = sim.model().bit_depth_m();
@@ -1056,7 +1060,8 @@ fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
         force: Vec::new(),
         top_speed: Vec::new(),
     };
-    sim.advance((2.0 * l - depth) / c - 0.02, &mut probe).unwrap();
+    sim.advance((2.0 * l - depth) / c - 0.02, &mut probe)
+        .unwrap();
     let window = long_window_s(depth, l, c);
     let fr = front(&probe.t, &probe.force, window);
     let dv = window_mean(&probe.t, &probe.top_speed, window);
@@ -1175,4 +1180,31 @@ fn bit_pressure_at_rest_is_only_what_the_gel_holds_beyond_friction() {
     );
     assert!(p0 < 0.0 && p0 > -50e3, "{p0}");
     assert_eq!(p_kept, p_reformed);
+}
+
+/// A node beyond the mud tables' speeds is a symptom: the error says what the motion
+/// shows. Neighbouring nodes in opposition (the mesh's highest mode, which an unstable
+/// step grows) blame the step; the whole string moving together (a string falling or
+/// pulled free) blames the model's range.
+#[test]
+fn a_speed_beyond_the_tables_names_its_cause() {
+    let s = paper();
+    let model = builder::build(s.system(), Mesh::ElementLength(10.0)).unwrap();
+    let dt = model.stable_time_step_s();
+    let n = model.node_count();
+    let stop = |v: Vec<f64>| {
+        let mut sim = Simulator::new(model.clone(), dt).unwrap();
+        sim.set_initial_state(&vec![0.0; n], &v);
+        sim.advance(0.1, &mut ()).unwrap_err().to_string()
+    };
+    // 120 m/s up with +-150 m/s in opposition on top, the bit moving up.
+    let zigzag = stop(
+        (0..n)
+            .map(|i| 120.0 + if (n - 1 - i) % 2 == 0 { 150.0 } else { -150.0 })
+            .collect(),
+    );
+    let body = stop(vec![150.0; n]);
+    eprintln!("{zigzag}\n{body}");
+    assert!(zigzag.contains("the time step is unstable"), "{zigzag}");
+    assert!(body.contains("it fell or was pulled free"), "{body}");
 }

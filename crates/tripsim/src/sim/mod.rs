@@ -114,12 +114,14 @@ use window::SlidingRange;
 pub enum SimError {
     #[error(
         "at t = {t_s:.6} s a node of the string moves at {speed_m_s:.3} m/s, above the \
-         {limit_m_s} m/s the mud-force tables cover: the run has left the model's range"
+         {limit_m_s} m/s the mud-force tables cover: {cause}"
     )]
     SpeedOutOfRange {
         t_s: f64,
         speed_m_s: f64,
         limit_m_s: f64,
+        /// What went wrong, from the shape of the motion.
+        cause: &'static str,
     },
     #[error("at t = {t_s:.6} s the state is no longer finite (the step is unstable)")]
     NotFinite { t_s: f64 },
@@ -582,7 +584,13 @@ impl Simulator {
         } else if self.node.lim_s[i] > 0.0 {
             let dry = self.node.dry_s[i];
             let mud = mud_share_at_rest(r, dry);
-            let share = |part: f64| if dry > 0.0 { (r - mud) * part / dry } else { 0.0 };
+            let share = |part: f64| {
+                if dry > 0.0 {
+                    (r - mud) * part / dry
+                } else {
+                    0.0
+                }
+            };
             (share(c.guide_static_n), share(c.wall_static_n), mud)
         } else {
             (0.0, 0.0, 0.0)
@@ -1090,10 +1098,28 @@ impl Simulator {
         for i in 0..n {
             speed = speed.max(self.v[i].abs());
         }
+        // An unstable step grows the mesh's highest mode, neighbouring nodes moving in
+        // opposition: the element's mean velocity is then small against the nodes'. A
+        // string that falls or is pulled free moves its neighbours together.
+        let (mut apart, mut together) = (0.0f64, 0.0f64);
+        for i in 0..n.saturating_sub(1) {
+            apart = apart.max((self.v[i] - self.v[i + 1]).abs());
+            together = together.max((self.v[i] + self.v[i + 1]).abs());
+        }
+        let cause = if !speed.is_finite() {
+            "the state is no longer finite (the step is unstable)"
+        } else if apart > together {
+            "neighbouring nodes move in opposition, the mesh's highest mode growing: the \
+             time step is unstable for this string (the run has left the scheme's range)"
+        } else {
+            "the string moves as a body faster than any trip (it fell or was pulled free): \
+             the run has left the model's range"
+        };
         SimError::SpeedOutOfRange {
             t_s: t,
             speed_m_s: speed,
             limit_m_s: TABLE_TOP_SPEED_M_S,
+            cause,
         }
     }
 

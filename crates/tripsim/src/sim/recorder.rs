@@ -359,7 +359,13 @@ impl StandardRecorder {
 
     fn row(&mut self, sim: &Simulator, i: &Instant) {
         let contacts = Self::contacts(sim, i);
-        self.push(i, &contacts, sim.element_dynamic_forces_n(), None, &sim.model().element_static_force_n);
+        self.push(
+            i,
+            &contacts,
+            sim.element_dynamic_forces_n(),
+            None,
+            &sim.model().element_static_force_n,
+        );
     }
 
     /// Push a row; with `before` (the earlier instant's element forces and the weight of
@@ -376,7 +382,11 @@ impl StandardRecorder {
         if self.rows % self.rows_per_force_row == 0 {
             self.record.force_times_s.push(i.t_s);
             let row = match before {
-                None => forces.iter().zip(static_force_n).map(|(d, s)| d + s).collect(),
+                None => forces
+                    .iter()
+                    .zip(static_force_n)
+                    .map(|(d, s)| d + s)
+                    .collect(),
                 Some(w) => forces
                     .iter()
                     .zip(&self.before_forces)
