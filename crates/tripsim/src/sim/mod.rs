@@ -17,8 +17,8 @@
 //! scheme transports a wave one element per step without dispersion).
 //!
 //! **The drilling line** is treated implicitly at node 0: its force is linear in the top's
-//! position and speed at a given time, F = F(t_n, u_0^n, v_0^(n-1/2)) - k_l (u_0 - u_0^n)
-//! - c_l (v_0 - v_0^(n-1/2)) (k_l = n^2 E_r A_r / L_u(t_n), which rises as the drum reels
+//! position and speed at a given time, F = F(t_n, u_0^n, v_0^(n-1/2)) -
+//! k_l (u_0 - u_0^n) - c_l (v_0 - v_0^(n-1/2)) (k_l = n^2 E_r A_r / L_u(t_n), which rises as the drum reels
 //! in, and c_l the line's dashpot), and the step takes it at the new time: the spring at
 //! Newmark's average (u^(n+1) + 2 u^n + u^(n-1))/4 = u^n + dt/4 (v^(n+1/2) - v^(n-1/2)),
 //! the dashpot at the centred velocity (v^(n-1/2) + v^(n+1/2))/2 (the trapezoidal rule,
