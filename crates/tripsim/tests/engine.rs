@@ -1208,3 +1208,50 @@ fn a_speed_beyond_the_tables_names_its_cause() {
     assert!(zigzag.contains("the time step is unstable"), "{zigzag}");
     assert!(body.contains("it fell or was pulled free"), "{body}");
 }
+
+/// In a trip's connections (every node at rest, the string in the slips, the model rebuilt
+/// for the next stand and its gel re-formed) the bit pressure holds still: after the
+/// first second of each rest it stays within 20 kPa of its value then (it used to jump
+/// by 376 kPa, from -591 to -967 kPa, when the gel re-formed at t = 150 s). The trip-out
+/// example on the distributed string, its first three stands.
+#[test]
+fn trip_connections_hold_the_bit_pressure_still() {
+    let text = include_str!("../../../examples/trip-out-4500m.toml");
+    let sets: Vec<String> = ["model.kind=\"distributed\"", "trip.to=\"4416 m\""]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let s = Scenario::from_toml_str_with_overrides(text, &sets).unwrap();
+    let r = tripsim::trip::run(&s, &mut |_, _| {}).unwrap();
+    let tr = &r.trace;
+    let mut rests = 0;
+    let mut k = 0;
+    while k < tr.len() {
+        let still = |j: usize| tr.top_speed_m_s[j] == 0.0 && tr.bit_speed_m_s[j] == 0.0;
+        if !still(k) {
+            k += 1;
+            continue;
+        }
+        let start = tr.t_s[k];
+        let mut end = k;
+        while end < tr.len() && still(end) {
+            end += 1;
+        }
+        let settled: Vec<usize> = (k..end).filter(|&j| tr.t_s[j] >= start + 1.0).collect();
+        if let Some(&first) = settled.first() {
+            let p0 = tr.pressure_change_pa[first];
+            let worst = settled
+                .iter()
+                .map(|&j| (tr.pressure_change_pa[j] - p0).abs())
+                .fold(0.0f64, f64::max);
+            eprintln!(
+                "rest {start:.1}-{:.1} s: bit pressure {p0:.0} Pa, moves by {worst:.0} Pa",
+                tr.t_s[end - 1]
+            );
+            assert!(worst < 20e3, "rest from {start} s: {worst} Pa");
+            rests += 1;
+        }
+        k = end;
+    }
+    assert!(rests >= 2, "{rests}");
+}
