@@ -212,13 +212,10 @@ pub fn run(s: &Scenario) -> Result<Workload, DistributedError> {
             let nodes = m.node_count() as f64;
             let elements = m.element_count() as f64;
             let courant_s = courant_time_step_s(&m);
-            // The step as the driver takes it: reduced so that the output interval is a
-            // whole number of steps (`DistributedSettings::time_step_s`).
-            let per_row = (interval_s / time_step_s.unwrap_or(courant_s))
-                .ceil()
-                .max(1.0);
-            let dt = interval_s / per_row;
-            let steps = (rows - 1.0) * per_row;
+            // The step as the driver takes it: the given one or the Courant step, whatever
+            // the output interval (`sim::run::simulator`; rows are interpolated).
+            let dt = time_step_s.unwrap_or(courant_s);
+            let steps = ((rows - 1.0) * interval_s / dt).ceil().max(1.0);
             let node_steps = nodes * steps;
             let force_values = (rows * elements).min(MAX_FORCE_VALUES as f64);
             let mesh_key = match mesh {

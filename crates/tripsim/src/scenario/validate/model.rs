@@ -157,8 +157,11 @@ pub(crate) fn check_time_step(s: &Scenario) -> Result<(), ScenarioError> {
 /// running in, the ramp down does. The finite-element string (`model.kind =
 /// "distributed"`) carries the pull down the pipe as a wave and holds a bit on bottom on
 /// the rock.
+/// A scenario with a `[trip]` table is left alone: a trip runs its stands on its own
+/// string model, not the two-mass equations. So is a BHA that nothing holds (no static
+/// limit): the bound is about a held BHA pushed through its limit.
 pub(crate) fn check_two_mass_start(s: &Scenario) -> Result<(), ScenarioError> {
-    if !matches!(s.model, ModelKind::TwoMass) {
+    if !matches!(s.model, ModelKind::TwoMass) || s.trip.is_some() {
         return Ok(());
     }
     let HoistInput::BlockSpeed {
@@ -183,6 +186,12 @@ pub(crate) fn check_two_mass_start(s: &Scenario) -> Result<(), ScenarioError> {
     let two = crate::two_mass::TwoMass::new(s.system());
     let coupling_kg = two.mass_matrix().1;
     let held_n = two.bha_contact(false).static_limit_n;
+    if held_n <= 0.0 {
+        // Nothing holds the BHA (no wall friction, gel or yield stress): it moves with the
+        // coupling from the first instant at any ramp, and whether it reaches the bottom is
+        // the run's own validity stop.
+        return Ok(());
+    }
     let shortest_s = 2.0 * speed_m_s.abs() * coupling_kg / held_n;
     if ramp_s < shortest_s {
         let t = |v: f64| crate::units::format_si(v, Dimension::Time);
