@@ -977,15 +977,18 @@ fn platform_on_the_line_converges_to_its_analytic_frequency() {
 /// the output interval, and a 0.5 m/s velocity step then crosses 10 m elements as the
 /// continuum front, A sqrt(E rho) dv.
 ///
-/// A stiff short line (12 lines, 1000 GPa, 3 m to the crown: k = 144 x 1e12 Pa x
-/// 4.88e-4 m^2 / 96 m = 7.3e11 N/m on the 30 t platform) used to bring the step down to
-/// 1.0 ms on 10 m elements (h / c = 2.1 ms); and an output interval of 0.01 s, 5.16 of the
+/// A stiff short line (12 lines, 1000 GPa, 3 m to the crown, 1 m of dead and fast line:
+/// k = 144 x 1e12 Pa x 4.88e-4 m^2 / 37 m = 1.9e9 N/m on a 1 t platform plus half a 10 m
+/// element, 1165 kg) used to set the step: Gershgorin's row at node 0, (2 k_e + k) / m_0
+/// with k_e = 7.3e7 N/m, gave 2 / sqrt(1.76e6 s^-2) = 1.5 ms against the pipe's 2.05 ms
+/// on 10 m elements (the run then failed at 1.02 s); and an output interval of 0.01 s,
+/// 5.16 of the
 /// plain pipe's Courant steps 10 m / 5135 m/s = 1.947 ms, used to cut it to 1.667 ms
 /// (Courant number 0.86). The step is now [`run::COURANT_FRACTION`] of the elements'
 /// bound in both cases. The plain string's front at 2245 m (the kicked platform of
 /// [`velocity_step_response`], no damping) on the simulator's step rises 10-90 % in
 /// 1.56 ms, within two steps, overshoots the impedance force by 0.06 % (asserted: below
-/// 2 %; at 0.995 of the Courant step it would be 17 %, at 1.0 ms 27 %) and its plateau is
+/// 2 %; at 0.995 of the Courant step it is 17 %) and its plateau is
 /// within 0.1 % of it.
 #[test]
 fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
@@ -1011,6 +1014,10 @@ fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
         "rig.lines_strung=12",
         "rig.line_modulus=\"1000 GPa\"",
         "rig.crown_to_block=\"3 m\"",
+        "rig.dead_and_fast_line=\"1 m\"",
+        "rig.topdrive_mass=\"0.6 t\"",
+        "rig.block_mass=\"0.3 t\"",
+        "rig.hook_mass=\"0.1 t\"",
         "hoist.travel=\"2.5 m\"",
         "hoist.ramp_up=\"1 s\"",
         "hoist.ramp_down=\"1 s\"",
