@@ -305,12 +305,14 @@ mod tests {
             "{}",
             w.work
         );
-        // The distributed run of this case reports 451 nodes and a step of 1/600 s.
+        // The estimate's mesh has 451 nodes and the Courant step h / c = 1.947 ms, which
+        // the run now takes whatever the output interval (it used to be cut to 1/600 s to
+        // divide the 10 ms interval): 60 s / 1.947 ms = 30811 steps.
         let d = run(&scenario(&["model.kind=\"distributed\""])).unwrap();
         assert_eq!(d.excess(), None, "{d:?}");
         assert!(
             d.work
-                .starts_with("1.624e7 node steps (451 nodes x 36000 steps of 0.001667 s"),
+                .starts_with("1.39e7 node steps (451 nodes x 30811 steps of 0.001947 s"),
             "{}",
             d.work
         );
