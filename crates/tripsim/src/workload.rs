@@ -255,13 +255,10 @@ pub fn run(s: &Scenario) -> Result<Workload, DistributedError> {
             let nodes = m.node_count() as f64;
             let elements = m.element_count() as f64;
             let courant_s = courant_time_step_s(&m);
-            // The step as the driver takes it: reduced so that the output interval is a
-            // whole number of steps (`DistributedSettings::time_step_s`).
-            let per_row = (interval_s / time_step_s.unwrap_or(courant_s))
-                .ceil()
-                .max(1.0);
-            let dt = interval_s / per_row;
-            let steps = (rows - 1.0) * per_row;
+            // The step as the driver takes it: the given one or the Courant step, whatever
+            // the output interval (`sim::run::simulator`; rows are interpolated).
+            let dt = time_step_s.unwrap_or(courant_s);
+            let steps = ((rows - 1.0) * interval_s / dt).ceil().max(1.0);
             let node_steps = nodes * steps;
             let force_values = (rows * elements).min(MAX_FORCE_VALUES as f64);
             let mesh_key = match mesh {
@@ -351,12 +348,14 @@ mod tests {
             "{}",
             w.work
         );
-        // The distributed run of this case reports 451 nodes and a step of 1/600 s.
+        // The estimate's mesh has 451 nodes and the Courant step h / c = 1.947 ms, which
+        // the run now takes whatever the output interval (it used to be cut to 1/600 s to
+        // divide the 10 ms interval): 60 s / 1.947 ms = 30811 steps.
         let d = run(&scenario(&["model.kind=\"distributed\""])).unwrap();
         assert_eq!(d.excess(), None, "{d:?}");
         assert!(
             d.work
-                .starts_with("1.624e7 node steps (451 nodes x 36000 steps of 0.001667 s"),
+                .starts_with("1.39e7 node steps (451 nodes x 30811 steps of 0.001947 s"),
             "{}",
             d.work
         );

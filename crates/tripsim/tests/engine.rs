@@ -520,22 +520,24 @@ fn continuum_bar_carries_the_impedance_step_and_the_body_wavefront() {
 
 /// Under the default damping (general steel's loss factor, no Kelvin-Voigt term) the front
 /// at mid-depth (2255 m) on 10 m elements rises 10-90 % within 15 ms, and its plateau is
-/// the impedance force A sqrt(E rho) dv within 0.5 %, arriving at depth/c within three
-/// steps. The undamped explicit front (Courant number 0.995) rises in 3.1 ms, within two
-/// steps.
+/// the impedance force A sqrt(E rho) dv within 0.5 %, arriving with the continuum front of
+/// the body within half a step. The undamped explicit front (at the Courant step,
+/// [`run::COURANT_FRACTION`]) rises in 1.56 ms, within one step, and arrives at depth/c
+/// within one step.
 ///
-/// The damped rise (10.5 ms) is the material's: the continuum solution of the same body
+/// The damped rise (10.9 ms) is the material's: the continuum solution of the same body
 /// ([`ContinuumBar`], plateau over the same window) rises in 11.6 ms there, and the scheme
 /// converges to it ([`damped_front_is_the_continuum_front_of_the_material`]). On 10 m
 /// elements the simulated rise is shorter than the continuum's (asserted: below it, and
 /// within 15 %), not broader: the mesh rounds the body's jump (the 10 % level is crossed
-/// 0.8 ms earlier) and its ringing behind the jump crosses 90 % 1.9 ms before the
-/// material's slow relaxation does, so the mesh's 3.1 ms do not add in quadrature (that
-/// would give 12.0 ms). Its half height is 1.2 ms behind the continuum's (asserted: one
-/// step), the mesh's lag of the jump's high frequencies; both arrive before depth/c (the
-/// continuum by 6.3 ms: the body's dispersion). A rise within 1.5 times the undamped one
-/// (4.6 ms) is below the material's own rise, so no scheme that keeps this loss factor
-/// over the band can give it (docs/model.md, section 15).
+/// 0.5 ms earlier) and its ringing behind the jump crosses 90 % 1.2 ms before the
+/// material's slow relaxation does, so the mesh's 1.56 ms do not add in quadrature (that
+/// would give 11.7 ms). Its half height is 0.49 ms behind the continuum's (asserted: half
+/// a step; at 0.995 of the Courant step it was 1.2 ms), the mesh's lag of the jump's high
+/// frequencies; both arrive before depth/c, the continuum by 6.3 ms (the body's
+/// dispersion: the reference is the continuum, not depth/c). A rise within 1.5 times the
+/// undamped one (2.3 ms) is below the material's own rise, so no scheme that keeps this
+/// loss factor over the band can give it (docs/model.md, section 15).
 #[test]
 fn velocity_step_front_stays_sharp_under_the_default_damping() {
     let (undamped, expect0, _) = velocity_step(0.0);
@@ -570,14 +572,13 @@ fn velocity_step_front_stays_sharp_under_the_default_damping() {
     );
     let dt = 10.0 / c;
     assert!(damped.rise_s <= 0.015, "{}", damped.rise_s);
-    assert!(undamped.rise_s <= 2.0 * dt, "{}", undamped.rise_s);
+    assert!(undamped.rise_s <= 1.0 * dt, "{}", undamped.rise_s);
     assert!((damped.plateau_n / expect - 1.0).abs() < 0.005);
     assert!((undamped.plateau_n / expect0 - 1.0).abs() < 0.001);
-    assert!((damped.arrival_s - depth / c).abs() <= 3.0 * dt);
     assert!((undamped.arrival_s - depth / c).abs() <= 1.0 * dt);
     assert!(damped.rise_s < continuum.rise_s);
     assert!(damped.rise_s > 0.85 * continuum.rise_s);
-    assert!((damped.arrival_s - continuum.arrival_s).abs() <= r.dt_s);
+    assert!((damped.arrival_s - continuum.arrival_s).abs() <= 0.5 * r.dt_s);
 }
 
 fn settings(mesh: Mesh) -> DistributedSettings {
@@ -634,9 +635,9 @@ fn pause_and_resume_are_bit_identical() {
     let mut s = paper();
     s.solver.duration_s = 6.0;
     let go = |pieces: &[f64]| {
-        let (mut sim, steps) =
+        let (mut sim, _) =
             run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
-        let mut rec = StandardRecorder::new(steps, 1, &sim.model().element_static_force_n);
+        let mut rec = StandardRecorder::at_interval(0.01, 1, &sim.model().element_static_force_n);
         for &t in pieces {
             sim.advance(t, &mut rec).unwrap();
             let h = sim.model().hoist.clone();
@@ -645,8 +646,9 @@ fn pause_and_resume_are_bit_identical() {
         let energy = sim.energy();
         (rec.into_record(), sim.displacements_m().to_vec(), energy)
     };
-    let (a, ua, ea) = go(&[6.0]);
-    let (b, ub, eb) = go(&[0.37, 1.0, 1.0004, 2.9, 3.1, 6.0]);
+    // The row at 6 s is interpolated from the instants about it: run past it.
+    let (a, ua, ea) = go(&[6.003]);
+    let (b, ub, eb) = go(&[0.37, 1.0, 1.0004, 2.9, 3.1, 6.003]);
     assert_eq!(ua, ub);
     assert_eq!(ea, eb);
     assert_eq!(a.trace, b.trace);
@@ -664,14 +666,15 @@ fn pause_and_resume_are_bit_identical() {
 fn wide_and_baseline_steps_give_the_same_run() {
     let s = paper();
     let go = |baseline: bool| {
-        let (mut sim, steps) =
+        let (mut sim, _) =
             run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
         if baseline {
             sim.use_baseline_step();
         }
         let wide = sim.uses_wide_vectors();
-        let mut rec = StandardRecorder::new(steps, 1, &sim.model().element_static_force_n);
-        sim.advance(s.solver.duration_s, &mut rec).unwrap();
+        let mut rec = StandardRecorder::at_interval(0.01, 1, &sim.model().element_static_force_n);
+        // The row at the end is interpolated from the instants about it: run past it.
+        sim.advance(s.solver.duration_s + 0.003, &mut rec).unwrap();
         let energy = sim.energy();
         (
             wide,
@@ -815,4 +818,447 @@ fn damped_front_is_the_continuum_front_of_the_material() {
     assert!((sim.arrival_s - continuum.arrival_s).abs() < 5e-5);
     assert!((sim.plateau_n / continuum.plateau_n - 1.0).abs() < 2e-4);
     assert!(worst < 0.015);
+}
+
+/// The paper's case with `sets` (as `--set key=value`) on 10 m elements, run to its end
+/// with the simulator's own step.
+fn run_paper_with(sets: &[&str]) -> Result<tripsim::distributed_dynamics::DistributedRun, String> {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let s = Scenario::from_toml_str_with_overrides(PAPER, &sets).expect("valid overrides");
+    run::distributed(
+        s.system(),
+        &s.solver,
+        &settings(Mesh::ElementLength(10.0)),
+        &mut |_| {},
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// A stiff drilling line on a light travelling mass: 1e6 GPa under 1.6 t (k = n^2 E A / L
+/// = 100 x 1e15 Pa x 4.88e-4 m^2 / 460 m = 1.06e14 N/m on 1.6 t plus half a 10 m element,
+/// 1765 kg: sqrt(k/m) = 2.45e5 rad/s, so an explicit line would need a step below 8 us
+/// against the pipe's 2 ms), and 24 lines on a 30 m crown-to-block under 1 t, whose
+/// stiffness rises from 576 x 9.76e7 N / 721 m = 7.8e7 N/m to 576 x 9.76e7 N / 13 m =
+/// 4.3e9 N/m as the drum reels in 24 x 29.5 m. Both run to the end on the pipe's step, and
+/// their energy accounts close (the line's force applied is the one booked).
+#[test]
+fn a_stiff_line_never_sets_the_step() {
+    let light = [
+        "rig.topdrive_mass=\"1 t\"",
+        "rig.block_mass=\"0.5 t\"",
+        "rig.hook_mass=\"0.1 t\"",
+    ];
+    let mut stiff: Vec<&str> = light.to_vec();
+    stiff.push("rig.line_modulus=\"1000000 GPa\"");
+    let short = [
+        "rig.lines_strung=24",
+        "rig.line_modulus=\"200 GPa\"",
+        "rig.dead_and_fast_line=\"1 m\"",
+        "rig.crown_to_block=\"30 m\"",
+        "hoist.travel=\"29.5 m\"",
+        "rig.topdrive_mass=\"0.6 t\"",
+        "rig.block_mass=\"0.3 t\"",
+        "rig.hook_mass=\"0.1 t\"",
+    ];
+    let reference = run_paper_with(&[]).unwrap();
+    for sets in [&stiff[..], &short[..]] {
+        let r = run_paper_with(sets).unwrap_or_else(|e| panic!("{sets:?}: {e}"));
+        let sm = &r.summary.run;
+        eprintln!(
+            "{sets:?}: step {:.4e} s (default case {:.4e} s), final bit travel {:.3} m, \
+             peak hook {:.1} kN, energy error {:.2e} of the input",
+            r.summary.time_step_s,
+            reference.summary.time_step_s,
+            sm.final_y_m,
+            sm.peak_hook_load_n / 1e3,
+            sm.energy_balance_error_j / sm.energy_input_j
+        );
+        // The step is the pipe's (the same mesh and output interval as the default case).
+        assert_eq!(r.summary.time_step_s, reference.summary.time_step_s);
+        assert_eq!(r.trace.len(), reference.trace.len());
+        assert!(sm.energy_balance_error_j.abs() < 1e-6 * sm.energy_input_j);
+    }
+}
+
+/// The travelling mass on the drilling line, against its analytic frequency: one
+/// element of pipe (its own stable step h/c = 0.95 s; half its 74 t on the platform's
+/// node) below a 1 t platform on a line of k = 1.06e10 N/m, no damping, no mud, no friction; the platform starts with the
+/// high mode's velocity. Two degrees of freedom with lumped masses m0 (platform plus half
+/// the pipe) and m1 (the other half): K = [[k + k_e, -k_e], [-k_e, k_e]], so the high mode's
+/// omega^2 is the larger root of m0 m1 w^4 - (m1 (k + k_e) + m0 k_e) w^2 + k k_e = 0. With
+/// the line at the new time (Newmark's average acceleration for the line) the scheme's
+/// frequency Omega solves 4 sin^2(Omega dt / 2) / dt^2 = lambda with lambda the same
+/// root for the mass matrix diag(m0 + k dt^2 / 4, m1): at omega dt = 3 (where an explicit
+/// line is unstable, omega dt > 2) the run is stable and oscillates at that Omega; at
+/// omega dt = 0.03 the measured frequency is the analytic one within 1e-4.
+#[test]
+fn platform_on_the_line_converges_to_its_analytic_frequency() {
+    let mut s = plain_string(0.0);
+    s.rig.line.rope_modulus_pa = 1e14;
+    s.rig.line.damping_ratio = 0.0;
+    s.rig.guide_normal_force_n = 0.0;
+    s.rig.topdrive_mass_kg = 1000.0;
+    s.rig.block_mass_kg = 0.0;
+    s.rig.hook_mass_kg = 0.0;
+    s.damping.viscous_coefficient_n_s_m = 0.0;
+    s.hoist = HoistInput::BlockSpeed {
+        start_s: 1e6,
+        speed_m_s: 0.5,
+        ramp_up_s: 1.0,
+        ramp_down_s: 1.0,
+        travel_m: 28.0,
+    };
+    let model = builder::build(s.system(), Mesh::Elements(1)).unwrap();
+    let k = model.line_stiffness_n_m();
+    let ke = model.element_stiffness_n_m[0];
+    let (m0, m1) = (model.node_mass_kg[0], model.node_mass_kg[1]);
+    // Larger root of a w^4 - b w^2 + c = 0 for masses (ma, m1).
+    let high = |ma: f64| {
+        let (a, b, c) = (ma * m1, m1 * (k + ke) + ma * ke, k * ke);
+        (b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a)
+    };
+    let omega = high(m0).sqrt();
+    // The high mode's shape: (k + ke - w^2 m0) x0 = ke x1.
+    let shape1 = (k + ke - omega * omega * m0) / ke;
+    let measure = |dt: f64| {
+        let mut sim = Simulator::new(model.clone(), dt).unwrap();
+        let v0 = [0.01, 0.01 * shape1];
+        sim.set_initial_state(&[0.0, 0.0], &v0);
+        struct Top {
+            t: Vec<f64>,
+            x: Vec<f64>,
+        }
+        impl Recorder for Top {
+            fn record(&mut self, sim: &Simulator, i: &Instant) {
+                self.t.push(i.t_s + sim.time_step_s());
+                self.x.push(sim.displacements_m()[0]);
+            }
+        }
+        let mut top = Top {
+            t: Vec::new(),
+            x: Vec::new(),
+        };
+        sim.advance(400.0 * 2.0 * std::f64::consts::PI / omega, &mut top)
+            .unwrap();
+        // The largest |x| over the second half of the record against the first half's.
+        let half = top.x.len() / 2;
+        let largest = |x: &[f64]| x.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let amplitude = largest(&top.x[half..]) / largest(&top.x[..half]);
+        let (t, x) = (&top.t, &top.x);
+        let crossings: Vec<f64> = (1..x.len())
+            .filter(|&j| x[j - 1] < 0.0 && x[j] >= 0.0)
+            .map(|j| t[j - 1] + (t[j] - t[j - 1]) * (-x[j - 1]) / (x[j] - x[j - 1]))
+            .collect();
+        let cycles = (crossings.len() - 1) as f64;
+        let f = cycles / (crossings[crossings.len() - 1] - crossings[0]);
+        (2.0 * std::f64::consts::PI * f, amplitude)
+    };
+    let coarse = 3.0 / omega;
+    let lambda = high(m0 + 0.25 * k * coarse * coarse);
+    let scheme = 2.0 / coarse * (0.5 * coarse * lambda.sqrt()).asin();
+    let (w_coarse, amp_coarse) = measure(coarse);
+    let (w_fine, amp_fine) = measure(0.03 / omega);
+    eprintln!(
+        "platform on the line: k = {k:.3e} N/m, analytic omega = {omega:.2} rad/s; \
+         omega dt = 3: measured {w_coarse:.2} rad/s vs the scheme's {scheme:.2} rad/s \
+         (amplitude, second half over first {amp_coarse:.6}); omega dt = 0.03: measured \
+         {w_fine:.3} rad/s ({:+.2e}, amplitude ratio {amp_fine:.6})",
+        w_fine / omega - 1.0
+    );
+    // Stable and undamped: no growth (nor decay) over 400 periods.
+    for amp in [amp_coarse, amp_fine] {
+        assert!((amp - 1.0).abs() < 1e-3, "{amp}");
+    }
+    assert!((w_coarse / scheme - 1.0).abs() < 0.01);
+    assert!((w_fine / omega - 1.0).abs() < 1e-4);
+}
+
+/// The step the simulator takes is the pipe's Courant step whatever the drilling line and
+/// the output interval, and a 0.5 m/s velocity step then crosses 10 m elements as the
+/// continuum front, A sqrt(E rho) dv.
+///
+/// A stiff short line (12 lines, 1000 GPa, 3 m to the crown, 1 m of dead and fast line:
+/// k = 144 x 1e12 Pa x 4.88e-4 m^2 / 37 m = 1.9e9 N/m on a 1 t platform plus half a 10 m
+/// element, 1165 kg) used to set the step: Gershgorin's row at node 0, (2 k_e + k) / m_0
+/// with k_e = 7.3e7 N/m, gave 2 / sqrt(1.76e6 s^-2) = 1.5 ms against the pipe's 2.05 ms
+/// on 10 m elements (the run then failed at 1.02 s); and an output interval of 0.01 s,
+/// 5.16 of the
+/// plain pipe's Courant steps 10 m / 5135 m/s = 1.947 ms, used to cut it to 1.667 ms
+/// (Courant number 0.86). The step is now [`run::COURANT_FRACTION`] of the elements'
+/// bound in both cases. The plain string's front at 2245 m (the kicked platform of
+/// [`velocity_step_response`], no damping) on the simulator's step rises 10-90 % in
+/// 1.56 ms, within two steps, overshoots the impedance force by 0.06 % (asserted: below
+/// 2 %; at 0.995 of the Courant step it is 17 %) and its plateau is
+/// within 0.1 % of it.
+#[test]
+fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
+    let paper_step = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let s = Scenario::from_toml_str_with_overrides(PAPER, &sets).unwrap();
+        let (sim, _) =
+            run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
+        let m = sim.model();
+        // The elements' own Courant step h / c_U (c_U from the unrelaxed stiffness).
+        let courant = (0..m.element_count())
+            .map(|e| {
+                m.element_length_m[e]
+                    / (m.unrelaxed_stiffness_n_m(e) * m.element_length_m[e]
+                        / (m.element_mass_kg[e] / m.element_length_m[e]))
+                        .sqrt()
+            })
+            .fold(f64::INFINITY, f64::min);
+        (sim.time_step_s(), courant)
+    };
+    let (dt_default, courant) = paper_step(&[]);
+    let (dt_stiff, _) = paper_step(&[
+        "rig.lines_strung=12",
+        "rig.line_modulus=\"1000 GPa\"",
+        "rig.crown_to_block=\"3 m\"",
+        "rig.dead_and_fast_line=\"1 m\"",
+        "rig.topdrive_mass=\"0.6 t\"",
+        "rig.block_mass=\"0.3 t\"",
+        "rig.hook_mass=\"0.1 t\"",
+        "hoist.travel=\"2.5 m\"",
+        "hoist.ramp_up=\"1 s\"",
+        "hoist.ramp_down=\"1 s\"",
+    ]);
+    eprintln!(
+        "paper case, 10 m elements: step {dt_default:.4e} s, stiff short line {dt_stiff:.4e} s, \
+         elements' Courant step {courant:.4e} s"
+    );
+    assert_eq!(dt_stiff, dt_default);
+    assert!((dt_default / courant - run::COURANT_FRACTION).abs() < 1e-9);
+
+    // The plain string kicked to 0.5 m/s, on the simulator's own step for a 0.01 s output.
+    let mut s = plain_string(0.0);
+    s.rig.topdrive_mass_kg = 1e9;
+    s.rig.block_mass_kg = 0.0;
+    s.rig.hook_mass_kg = 0.0;
+    let mesh = Mesh::ElementLength(10.0);
+    let (probe_sim, _) = run::simulator(s.system(), &settings(mesh), 0.01).unwrap();
+    let dt = probe_sim.time_step_s();
+    let w = probe_sim.model().static_hook_load_n;
+    let p = STEP_SPEED_M_S * probe_sim.model().node_mass_kg[0] / dt;
+    s.hoist = HoistInput::Force {
+        table: vec![
+            (0.0, w + p),
+            (0.5 * dt, w + p),
+            (0.5 * dt * 1.000001, w),
+            (100.0, w),
+        ],
+    };
+    let (mut sim, _) = run::simulator(s.system(), &settings(mesh), 0.01).unwrap();
+    assert_eq!(sim.time_step_s(), dt);
+    let depths = sim.model().element_depths_m();
+    let element = (0..depths.len())
+        .min_by(|&a, &b| {
+            (depths[a] - 2250.0)
+                .abs()
+                .total_cmp(&(depths[b] - 2250.0).abs())
+        })
+        .unwrap();
+    let depth = depths[element];
+    let l = sim.model().bit_depth_m();
+    let c = plain_string_wave_speed_m_s(&s);
+    let h_over_c = 10.0 / c;
+    let mut probe = ElementProbe {
+        element,
+        t: Vec::new(),
+        force: Vec::new(),
+        top_speed: Vec::new(),
+    };
+    sim.advance((2.0 * l - depth) / c - 0.02, &mut probe)
+        .unwrap();
+    let window = long_window_s(depth, l, c);
+    let fr = front(&probe.t, &probe.force, window);
+    let dv = window_mean(&probe.t, &probe.top_speed, window);
+    let expect = plain_string_impedance_n_s_m(&s) * dv;
+    let peak = probe.force.iter().fold(0.0f64, |a, &f| a.max(f));
+    eprintln!(
+        "front at {depth:.0} m on the simulator's step {dt:.4e} s (h/c = {h_over_c:.4e} s): \
+         rise {:.2} ms, peak {:.1} N, plateau {:.1} N, A sqrt(E rho) dv = {expect:.1} N: \
+         overshoot {:+.2} %, plateau {:+.3} %",
+        fr.rise_s * 1e3,
+        peak,
+        fr.plateau_n,
+        100.0 * (peak / expect - 1.0),
+        100.0 * (fr.plateau_n / expect - 1.0)
+    );
+    assert!((dt / h_over_c - run::COURANT_FRACTION).abs() < 1e-6);
+    assert!(fr.rise_s <= 2.0 * dt, "{}", fr.rise_s);
+    assert!(peak / expect - 1.0 < 0.02);
+    assert!((fr.plateau_n / expect - 1.0).abs() < 0.001);
+}
+
+/// A fixed `model.time_step` above the stable step is refused when the scenario is
+/// validated, naming the key, the value and the stable step (2.054 ms on the paper case's
+/// 10 m elements: 10 m / sqrt(E A_U / m) with the unrelaxed stiffness); one below it is
+/// accepted.
+#[test]
+fn a_fixed_step_above_the_stable_step_is_refused_up_front() {
+    let with = |dt: &str| {
+        let sets = vec![
+            "model.kind=\"distributed\"".to_string(),
+            format!("model.time_step=\"{dt}\""),
+        ];
+        Scenario::from_toml_str_with_overrides(PAPER, &sets)
+    };
+    let e = with("1 s").unwrap_err();
+    eprintln!("{e}");
+    assert_eq!(e.key, "model.time_step");
+    assert!(e.reason.starts_with("1 s is above the stable step"), "{e}");
+    assert!(e.reason.contains("0.002054 s"), "{e}");
+    assert!(with("2 ms").is_ok());
+}
+
+/// The two-mass model with the bit on bottom refuses a ramp short enough for its mass
+/// coupling to push the BHA into the rock (it used to stop at 1.16 s with "the bit
+/// reached the bottom of the hole" for a 0.3 s ramp), naming the key, the value and the
+/// shortest ramp 2 v (M/6) / S; at that shortest ramp the two-mass run goes to its end (the
+/// bound is sufficient), and the distributed string takes the 0.3 s ramp.
+#[test]
+fn two_mass_on_bottom_refuses_a_ramp_its_coupling_cannot_take() {
+    let with = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        Scenario::from_toml_str_with_overrides(PAPER, &sets)
+    };
+    let e = with(&["hoist.ramp_up=\"0.3 s\""]).unwrap_err();
+    eprintln!("{e}");
+    assert_eq!(e.key, "hoist.ramp_up");
+    assert!(e.reason.starts_with("0.3 s at 0.7 m/s is too short"), "{e}");
+    assert!(e.reason.contains("model.kind = \"distributed\""), "{e}");
+    let e = with(&[
+        "hoist.speed=\"3 m/s\"",
+        "hoist.ramp_up=\"1 s\"",
+        "hoist.ramp_down=\"1 s\"",
+    ])
+    .unwrap_err();
+    assert_eq!(e.key, "hoist.ramp_up");
+    // The shortest ramp, by hand from the model's own coupling and contact.
+    let s = paper();
+    let two = s.two_mass();
+    let shortest = 2.0 * 0.7 * (two.pipe_mass_kg / 6.0) / two.bha_contact(false).static_limit_n;
+    eprintln!("shortest ramp at 0.7 m/s: {shortest:.3} s");
+    assert!(shortest > 0.3 && shortest < 4.0);
+    let at_limit = with(&[&format!("hoist.ramp_up=\"{:.4} s\"", shortest * 1.001)]).unwrap();
+    tripsim::simulation::simulate(at_limit.system(), &at_limit.solver, &mut |_| {})
+        .expect("the two-mass run at the shortest ramp goes to its end");
+    // Off bottom, or on the distributed string, the short ramp is accepted.
+    assert!(with(&["hoist.ramp_up=\"0.3 s\"", "well.bit_depth=\"4400 m\""]).is_ok());
+    let r = run_paper_with(&["model.kind=\"distributed\"", "hoist.ramp_up=\"0.3 s\""]);
+    assert!(r.is_ok(), "{r:?}");
+}
+
+/// The bit pressure with every node at rest after the pull (the default case on 10 m
+/// elements, 50 s): the holding forces are put on the dry contacts first and on the gel
+/// only beyond them, so what remains is the pressure the gel holds for the part of the
+/// string's residual force that friction cannot (-9.7 kPa here; it used to be -400 kPa,
+/// the holding force shared with the gel in proportion to the static limits). It is a
+/// function of the holding forces, so re-forming the gel at rest (as a trip does after a
+/// connection) leaves it unchanged at the next instant (it used to jump with the gel's
+/// share of the limit).
+#[test]
+fn bit_pressure_at_rest_is_only_what_the_gel_holds_beyond_friction() {
+    let s = paper();
+    let at_rest = || {
+        let (mut sim, _) =
+            run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
+        sim.advance(50.0, &mut ()).unwrap();
+        assert!(sim.at_rest(), "the string is at rest at 50 s");
+        sim
+    };
+    let mut kept = at_rest();
+    let p0 = kept.last_instant().friction_pressure_pa;
+    let mut reformed = at_rest();
+    reformed.reform_gel();
+    // The next instant (later, a node whose broken gel's limit the relaxing residual
+    // force exceeds may slip where the re-formed gel holds it: a different state).
+    let next = 50.0 + 1.5 * kept.time_step_s();
+    kept.advance(next, &mut ()).unwrap();
+    reformed.advance(next, &mut ()).unwrap();
+    assert!(kept.at_rest() && reformed.at_rest());
+    let (p_kept, p_reformed) = (
+        kept.last_instant().friction_pressure_pa,
+        reformed.last_instant().friction_pressure_pa,
+    );
+    eprintln!(
+        "bit pressure at rest: {p0:.1} Pa at 50 s; at the next instant {p_kept:.1} Pa, \
+         {p_reformed:.1} Pa with the gel re-formed at 50 s"
+    );
+    assert!(p0 < 0.0 && p0 > -50e3, "{p0}");
+    assert_eq!(p_kept, p_reformed);
+}
+
+/// A node beyond the mud tables' speeds is a symptom: the error says what the motion
+/// shows. Neighbouring nodes in opposition (the mesh's highest mode, which an unstable
+/// step grows) blame the step; the whole string moving together (a string falling or
+/// pulled free) blames the model's range.
+#[test]
+fn a_speed_beyond_the_tables_names_its_cause() {
+    let s = paper();
+    let model = builder::build(s.system(), Mesh::ElementLength(10.0)).unwrap();
+    let dt = model.stable_time_step_s();
+    let n = model.node_count();
+    let stop = |v: Vec<f64>| {
+        let mut sim = Simulator::new(model.clone(), dt).unwrap();
+        sim.set_initial_state(&vec![0.0; n], &v);
+        sim.advance(0.1, &mut ()).unwrap_err().to_string()
+    };
+    // 120 m/s up with +-150 m/s in opposition on top, the bit moving up.
+    let zigzag = stop(
+        (0..n)
+            .map(|i| 120.0 + if (n - 1 - i) % 2 == 0 { 150.0 } else { -150.0 })
+            .collect(),
+    );
+    let body = stop(vec![150.0; n]);
+    eprintln!("{zigzag}\n{body}");
+    assert!(zigzag.contains("the time step is unstable"), "{zigzag}");
+    assert!(body.contains("it fell or was pulled free"), "{body}");
+}
+
+/// In a trip's connections (every node at rest, the string in the slips, the model rebuilt
+/// for the next stand and its gel re-formed) the bit pressure holds still: after the
+/// first second of each rest it stays within 20 kPa of its value then (it used to jump
+/// by 376 kPa, from -591 to -967 kPa, when the gel re-formed at t = 150 s). The trip-out
+/// example on the distributed string, its first three stands.
+#[test]
+fn trip_connections_hold_the_bit_pressure_still() {
+    let text = include_str!("../../../examples/trip-out-4500m.toml");
+    let sets: Vec<String> = ["model.kind=\"distributed\"", "trip.to=\"4416 m\""]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let s = Scenario::from_toml_str_with_overrides(text, &sets).unwrap();
+    let r = tripsim::trip::run(&s, &mut |_, _| {}).unwrap();
+    let tr = &r.trace;
+    let mut rests = 0;
+    let mut k = 0;
+    while k < tr.len() {
+        let still = |j: usize| tr.top_speed_m_s[j] == 0.0 && tr.bit_speed_m_s[j] == 0.0;
+        if !still(k) {
+            k += 1;
+            continue;
+        }
+        let start = tr.t_s[k];
+        let mut end = k;
+        while end < tr.len() && still(end) {
+            end += 1;
+        }
+        let settled: Vec<usize> = (k..end).filter(|&j| tr.t_s[j] >= start + 1.0).collect();
+        if let Some(&first) = settled.first() {
+            let p0 = tr.pressure_change_pa[first];
+            let worst = settled
+                .iter()
+                .map(|&j| (tr.pressure_change_pa[j] - p0).abs())
+                .fold(0.0f64, f64::max);
+            eprintln!(
+                "rest {start:.1}-{:.1} s: bit pressure {p0:.0} Pa, moves by {worst:.0} Pa",
+                tr.t_s[end - 1]
+            );
+            assert!(worst < 20e3, "rest from {start} s: {worst} Pa");
+            rests += 1;
+        }
+        k = end;
+    }
+    assert!(rests >= 2, "{rests}");
 }

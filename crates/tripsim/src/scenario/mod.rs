@@ -161,7 +161,7 @@ impl ScenarioFile {
             ));
         }
         let missing = "checked above";
-        Ok(Scenario {
+        let s = Scenario {
             well: self.well,
             string: self.string,
             mud: self.mud,
@@ -172,7 +172,10 @@ impl ScenarioFile {
             solver: self.solver.expect(missing),
             model: self.model,
             trip: self.trip,
-        })
+        };
+        validate::model::check_time_step(&s)?;
+        validate::model::check_two_mass_start(&s)?;
+        Ok(s)
     }
 }
 

@@ -16,6 +16,23 @@
 //! [`StringModel::stable_time_step_s`] (for a uniform bar h / c: the Courant step, where the
 //! scheme transports a wave one element per step without dispersion).
 //!
+//! **The drilling line** is treated implicitly at node 0: its force is linear in the top's
+//! position and speed at a given time, F = F(t_n, u_0^n, v_0^(n-1/2)) -
+//! k_l (u_0 - u_0^n) - c_l (v_0 - v_0^(n-1/2)) (k_l = n^2 E_r A_r / L_u(t_n), which rises as the drum reels
+//! in, and c_l the line's dashpot), and the step takes it at the new time: the spring at
+//! Newmark's average (u^(n+1) + 2 u^n + u^(n-1))/4 = u^n + dt/4 (v^(n+1/2) - v^(n-1/2)),
+//! the dashpot at the centred velocity (v^(n-1/2) + v^(n+1/2))/2 (the trapezoidal rule,
+//! Newmark beta = 1/4, gamma = 1/2; Hughes, The Finite Element Method, 2000, section 9.1).
+//! Node 0's equation is then the explicit one with the effective mass
+//! m_0 + dt^2 k_l / 4 + dt c_l / 2: one scalar equation per step, solved by the node pass
+//! itself, with the contact projection on the same effective mass (a node at rest does
+//! not change velocity, so its holding force is the explicit force). For the line alone
+//! this is the average-acceleration rule, stable at any step and without numerical
+//! damping; with the string the stability limit is that of the string without the line
+//! (dt^2 K_string < 4 M, since the line's dt^2 k_l / 4 enters both sides), so the line
+//! never sets the step. The hook force reported and booked as the input work is the one
+//! applied, the line's at the new time.
+//!
 //! **Contacts** (Karnopp 1985, per node, at the velocity level; with a lumped mass each
 //! node's projection is exact and independent): with v* = v^(n-1/2) + dt F/m the velocity
 //! without contact force, a node at rest stays at rest if the force that holds it,
@@ -26,6 +43,21 @@
 //! Breakaway is the instant t_n at which a held node's holding force first exceeds its
 //! static limit (the first instant with the kinetic force and the node moving over the step
 //! after it); a node that nothing holds (zero static limit) never breaks away.
+//!
+//! **The mud at rest.** A node at rest is held by a force anywhere up to its static limit,
+//! the sum of its dry contacts' (guide rails, wall friction) and the mud's (the gel, or
+//! the yield stress once broken); the model does not say how a holding force below the
+//! limit divides among them, and only the mud's part puts a pressure on the annulus. The
+//! simulator puts it on the dry contacts first and on the mud only beyond their limit:
+//! the pipe's wall shear on the mud is what strains the gel, and a node that has stopped
+//! does not strain it, so the gel takes load only when friction cannot hold the node
+//! (Coulomb friction takes any force up to its limit without motion). A pressure at the
+//! bit with every node at rest is then a trapped one: the gel holding the part of the
+//! string's residual elastic force that friction cannot, with the pressure that the
+//! annulus's wall shear implies (the node's share of the annulus's pressure drop per
+//! newton, [`crate::model::NodeContact::pressure_per_mud_force_pa_n`]). It is a function
+//! of the holding forces, not of the gel's state: re-forming the gel after a rest raises
+//! the static limits but changes neither the holding forces nor the pressure.
 //!
 //! **The rock** holds a bit resting on the bottom of the hole against any downward force
 //! (a unilateral support: the contacts take up to their static limit, the rock the rest,
@@ -82,12 +114,14 @@ use window::SlidingRange;
 pub enum SimError {
     #[error(
         "at t = {t_s:.6} s a node of the string moves at {speed_m_s:.3} m/s, above the \
-         {limit_m_s} m/s the mud-force tables cover: the run has left the model's range"
+         {limit_m_s} m/s the mud-force tables cover: {cause}"
     )]
     SpeedOutOfRange {
         t_s: f64,
         speed_m_s: f64,
         limit_m_s: f64,
+        /// What went wrong, from the shape of the motion.
+        cause: &'static str,
     },
     #[error("at t = {t_s:.6} s the state is no longer finite (the step is unstable)")]
     NotFinite { t_s: f64 },
@@ -175,7 +209,12 @@ struct NodeCoefs {
     lim_k: Vec<f64>,
     /// dt K / m: the velocity the kinetic force takes in a step.
     slip_dv: Vec<f64>,
-    /// Pressure at the bit per newton of contact force, stuck and sliding.
+    /// The dry contacts' static limit (guide rails and wall): a node at rest puts its
+    /// holding force on them first, on the mud only beyond it (module documentation, "The
+    /// mud at rest").
+    dry_s: Vec<f64>,
+    /// Pressure at the bit per newton of the mud's force on a node at rest, and per newton
+    /// of contact force on a sliding node.
     pc_s: Vec<f64>,
     pc_k: Vec<f64>,
 }
@@ -350,8 +389,8 @@ impl Simulator {
             node.lim_s.push(lim_s);
             node.lim_k.push(lim_k);
             node.slip_dv.push(dt_s * lim_k / m);
-            node.pc_s
-                .push(c.pressure_per_mud_force_pa_n * ratio(c.mud_static_n(false), lim_s));
+            node.dry_s.push(c.guide_static_n + c.wall_static_n);
+            node.pc_s.push(c.pressure_per_mud_force_pa_n);
             node.pc_k
                 .push(c.pressure_per_mud_force_pa_n * ratio(c.yield_n, lim_k));
         }
@@ -531,8 +570,9 @@ impl Simulator {
     }
 
     /// (guide, wall, mud) parts of node `i`'s contact force at the last instant: a stuck
-    /// node's holding force shared in proportion to the static limits, a sliding node's
-    /// kinetic parts.
+    /// node's holding force on its dry contacts first (shared in proportion to their
+    /// static limits), on the mud beyond them (module documentation, "The mud at rest"),
+    /// a sliding node's kinetic parts.
     pub fn contact_parts_n(&self, i: usize) -> (f64, f64, f64) {
         let c = &self.model.node_contact[i];
         let r = self.r[i];
@@ -542,12 +582,16 @@ impl Simulator {
             let d = -self.v[i].signum();
             (d * c.guide_kinetic_n, d * c.wall_kinetic_n, d * c.yield_n)
         } else if self.node.lim_s[i] > 0.0 {
-            let s = self.node.lim_s[i];
-            (
-                r * c.guide_static_n / s,
-                r * c.wall_static_n / s,
-                r * c.mud_static_n(self.gel_broken[i]) / s,
-            )
+            let dry = self.node.dry_s[i];
+            let mud = mud_share_at_rest(r, dry);
+            let share = |part: f64| {
+                if dry > 0.0 {
+                    (r - mud) * part / dry
+                } else {
+                    0.0
+                }
+            };
+            (share(c.guide_static_n), share(c.wall_static_n), mud)
         } else {
             (0.0, 0.0, 0.0)
         }
@@ -567,10 +611,13 @@ impl Simulator {
                 wall += d * c.wall_kinetic_n;
                 mud += d * c.yield_n;
             } else if lim_s[i] > 0.0 {
-                let share = r[i] / lim_s[i];
-                guide += share * c.guide_static_n;
-                wall += share * c.wall_static_n;
-                mud += share * c.mud_static_n(self.gel_broken[i]);
+                let dry = self.node.dry_s[i];
+                let m = mud_share_at_rest(r[i], dry);
+                if dry > 0.0 {
+                    guide += (r[i] - m) * c.guide_static_n / dry;
+                    wall += (r[i] - m) * c.wall_static_n / dry;
+                }
+                mud += m;
             }
         }
         (guide, wall, mud)
@@ -779,8 +826,15 @@ impl Simulator {
         let t = self.step as f64 * dt;
         let n = self.model.node_count();
         let ne = n - 1;
-        let hook = self.model.hoist.force(t, self.u[0], self.v[0]);
+        // The line's force at the new time (module documentation, "The drilling line"):
+        // its explicit value here, the implicit part through node 0's effective mass.
+        let (hook, k_line, c_line) = self.model.hoist.force_and_slopes(t, self.u[0], self.v[0]);
         let ext0 = hook - self.model.static_hook_load_n;
+        let implicit = 0.25 * dt * k_line + 0.5 * c_line;
+        let m0 = self.model.node_mass_kg[0] + dt * implicit;
+        self.node.inv_mass[0] = 1.0 / m0;
+        self.node.mass_per_dt[0] = m0 / dt;
+        self.node.slip_dv[0] = dt * self.node.lim_k[0] / m0;
 
         // 1. Elements (old u and v).
         self.element_pass::<MEM, KV>();
@@ -798,6 +852,8 @@ impl Simulator {
         let bit_changed = self.bit_step::<KV>(&mut sums);
         sums.changed |= bit_changed;
 
+        // The hook force applied: the line's at the new time.
+        let hook = hook - implicit * (self.v[0] - v0_old);
         // The hook's work is the input; the weights' (-W at node 0) is in the stored energy.
         let hook_vc = 0.5 * (v0_old + self.v[0]);
         self.w_hook += dt * hook * hook_vc;
@@ -865,6 +921,7 @@ impl Simulator {
             &nc.mass_per_dt[..last],
             &nc.lim_s[..last],
             &nc.slip_dv[..last],
+            &nc.dry_s[..last],
             &nc.pc_s[..last],
             &nc.pc_k[..last],
             &mut self.u[..last],
@@ -917,12 +974,11 @@ impl Simulator {
         let vc = 0.5 * (vbo + vbn);
         sums.contact_power += ri * vc;
         sums.other_power += f_oth * vc;
-        sums.contact_pressure += ri
-            * if vbn == 0.0 {
-                nc.pc_s[last]
-            } else {
-                nc.pc_k[last]
-            };
+        sums.contact_pressure += if vbn == 0.0 {
+            mud_share_at_rest(ri, nc.dry_s[last]) * nc.pc_s[last]
+        } else {
+            ri * nc.pc_k[last]
+        };
         self.rock_n = rock;
         self.r[last] = ri;
         self.v[last] = vbn;
@@ -1042,10 +1098,28 @@ impl Simulator {
         for i in 0..n {
             speed = speed.max(self.v[i].abs());
         }
+        // An unstable step grows the mesh's highest mode, neighbouring nodes moving in
+        // opposition: the element's mean velocity is then small against the nodes'. A
+        // string that falls or is pulled free moves its neighbours together.
+        let (mut apart, mut together) = (0.0f64, 0.0f64);
+        for i in 0..n.saturating_sub(1) {
+            apart = apart.max((self.v[i] - self.v[i + 1]).abs());
+            together = together.max((self.v[i] + self.v[i + 1]).abs());
+        }
+        let cause = if !speed.is_finite() {
+            "the state is no longer finite (the step is unstable)"
+        } else if apart > together {
+            "neighbouring nodes move in opposition, the mesh's highest mode growing: the \
+             time step is unstable for this string (the run has left the scheme's range)"
+        } else {
+            "the string moves as a body faster than any trip (it fell or was pulled free): \
+             the run has left the model's range"
+        };
         SimError::SpeedOutOfRange {
             t_s: t,
             speed_m_s: speed,
             limit_m_s: TABLE_TOP_SPEED_M_S,
+            cause,
         }
     }
 
@@ -1077,11 +1151,7 @@ impl Simulator {
                     let c = self.model.node_contact[i];
                     let lim_s = c.static_limit_n(true);
                     self.node.lim_s[i] = lim_s;
-                    self.node.pc_s[i] = if lim_s > 0.0 {
-                        c.pressure_per_mud_force_pa_n * c.yield_n / lim_s
-                    } else {
-                        0.0
-                    };
+                    self.node.pc_s[i] = c.pressure_per_mud_force_pa_n;
                 }
             } else if !moving && !was_resting {
                 self.rest_since_s[i] = t;
@@ -1113,6 +1183,7 @@ fn node_pass<const KV: bool>(
     mass_per_dt: &[f64],
     lim_s: &[f64],
     slip_dv: &[f64],
+    dry_s: &[f64],
     pc_s: &[f64],
     pc_k: &[f64],
     u: &mut [f64],
@@ -1128,6 +1199,7 @@ fn node_pass<const KV: bool>(
     let (k_above, k_below) = (&viscous[..len], &viscous[1..=len]);
     let (inv_mass, mass_per_dt, lim_s) = (&inv_mass[..len], &mass_per_dt[..len], &lim_s[..len]);
     let (slip_dv, pc_s, pc_k) = (&slip_dv[..len], &pc_s[..len], &pc_k[..len]);
+    let dry_s = &dry_s[..len];
     let (u, v, r) = (&mut u[..len], &mut v[..len], &mut r[..len]);
     let (cp, op, pp) = (
         &mut contact_power[..len],
@@ -1160,7 +1232,11 @@ fn node_pass<const KV: bool>(
         // compiler from vectorising it).
         cp[i] = ri * vc;
         op[i] = other * vc;
-        pp[i] = ri * if vn == 0.0 { pc_s[i] } else { pc_k[i] };
+        pp[i] = if vn == 0.0 {
+            mud_share_at_rest(ri, dry_s[i]) * pc_s[i]
+        } else {
+            ri * pc_k[i]
+        };
         r[i] = ri;
         v[i] = vn;
         u[i] += dt * vn;
@@ -1171,6 +1247,13 @@ fn node_pass<const KV: bool>(
         other_power: lane_sum(op),
         contact_pressure: lane_sum(pp),
     }
+}
+
+/// The mud's part of a node's holding force `r` at rest: what its dry contacts (static
+/// limit `dry`) cannot hold (module documentation, "The mud at rest").
+#[inline(always)]
+fn mud_share_at_rest(r: f64, dry: f64) -> f64 {
+    r - r.max(-dry).min(dry)
 }
 
 /// The element pass: elastic and memory-variable forces of every element from the old
