@@ -382,7 +382,7 @@ fn write_pressure_figure(dir: &Path, scenario: &Scenario, sim: &Simulation) -> R
     let at_bit = |emw: f64| -> Vec<f64> {
         tr.y_m
             .iter()
-            .map(|&y| mpa(well.pressure_of_emw_pa(emw, well.depth_m - y)))
+            .map(|&y| mpa(well.pressure_of_emw_pa(emw, well.bit_depth_m - y)))
             .collect()
     };
     let bhp: Vec<f64> = tr.bottom_hole_pressure_pa.iter().map(|&p| mpa(p)).collect();

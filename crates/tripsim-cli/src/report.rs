@@ -60,7 +60,7 @@ fn well_and_string_rows(s: &mut String, sc: &ScenarioFile) {
     let wb = sc.wellbore();
     let sm = tripsim::geometry::StringMasses::new(wb.well, wb.string, wb.mud.density_kg_m3);
     let _ = writeln!(s, "well and string");
-    row(s, "bit depth", format!("{:.3} m", sc.well.depth_m));
+    row(s, "bit depth", format!("{:.3} m", sc.well.bit_depth_m));
     row(s, "hole depth", format!("{:.3} m", sc.well.hole_depth_m));
     row(
         s,
@@ -246,7 +246,7 @@ fn mud_rows(s: &mut String, sc: &ScenarioFile, gel: &tripsim::trip_speeds::GelBr
     row(
         s,
         "hydrostatic pressure at the bit",
-        pa_psi(sc.mud.density_kg_m3 * g * sc.well.true_vertical_depth_m(sc.well.depth_m)),
+        pa_psi(sc.mud.density_kg_m3 * g * sc.well.true_vertical_depth_m(sc.well.bit_depth_m)),
     );
     row(
         s,

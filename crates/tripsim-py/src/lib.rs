@@ -272,7 +272,7 @@ impl PyScenario {
     fn __repr__(&self) -> String {
         format!(
             "Scenario(bit depth {} m, {} model, {} override(s))",
-            self.file.well.depth_m,
+            self.file.well.bit_depth_m,
             match self.file.model {
                 tripsim::scenario::ModelKind::TwoMass => "two-mass",
                 tripsim::scenario::ModelKind::Distributed { .. } => "distributed",

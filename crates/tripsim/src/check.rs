@@ -28,7 +28,7 @@ pub fn document(file: &ScenarioFile) -> Result<serde_json::Value, crate::trip::T
         let derived = s.two_mass().report(s.system());
         doc["derived"] = to_value(serde_json::to_value(derived));
         let loads =
-            crate::trip::plan::static_loads(&s, s.well.depth_m, s.friction.kinetic_coefficient);
+            crate::trip::plan::static_loads(&s, s.well.bit_depth_m, s.friction.kinetic_coefficient);
         doc["hoisting"] = serde_json::json!({
             "static_loads": to_value(serde_json::to_value(loads)),
             "at_rest": to_value(serde_json::to_value(crate::trip::HoistingReport::new(

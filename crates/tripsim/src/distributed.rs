@@ -470,7 +470,7 @@ fn raw_sections(well: &Well, string: &DrillString) -> Result<Vec<RawSection>, Di
     let st = string;
     let e = st.youngs_modulus_pa;
     let mut raw: Vec<RawSection> = Vec::with_capacity(st.bha.len() + 1);
-    let pipe_len = well.depth_m - st.bha_length_m();
+    let pipe_len = well.bit_depth_m - st.bha_length_m();
     raw.push((
         "drill pipe".to_string(),
         pipe_len,
@@ -847,7 +847,7 @@ mod tests {
         assert_eq!(m.sections[1].elements, 15);
         assert_eq!(m.node_count(), 451);
         assert_eq!(m.node_depths_m[435], s.pipe_length_m());
-        assert!((m.length_m() - s.well.depth_m).abs() < 1e-9);
+        assert!((m.length_m() - s.well.bit_depth_m).abs() < 1e-9);
         // Element properties per section.
         assert_eq!(m.element_section[434], 0);
         assert_eq!(m.element_section[435], 1);
@@ -891,7 +891,7 @@ mod tests {
         s.string.bha[0].mass_kg = 20_000.0;
         let m = StringMesh::new(s.system(), Mesh::Elements(4), MassModel::Lumped).unwrap();
         assert_eq!(m.point_masses, vec![(4, 20_000.0)]);
-        let me = s.string.pipe_mass_per_length_kg_m * s.well.depth_m / 4.0;
+        let me = s.string.pipe_mass_per_length_kg_m * s.well.bit_depth_m / 4.0;
         assert!((m.mass.diag[4] - (20_000.0 + me / 2.0)).abs() < 1e-9);
         assert!((m.mass.diag[0] - (m.top_mass_kg + me / 2.0)).abs() < 1e-9);
         assert!(m.mass.sub.iter().all(|&v| v == 0.0));

@@ -353,7 +353,7 @@ mod tests {
     /// trip margin 0.3 ppg.
     fn well() -> Well {
         Well {
-            depth_m: 4000.0,
+            bit_depth_m: 4000.0,
             hole_depth_m: 4500.0,
             hole_diameter_m: 0.2159,
             casing_inner_diameter_m: 0.2244,

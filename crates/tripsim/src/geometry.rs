@@ -75,7 +75,7 @@ pub fn annular_sections(well: &Well, string: &DrillString) -> Vec<AnnularSection
     // String OD intervals, top to bottom.
     let mut string_parts: Vec<(f64, f64, f64, f64)> = Vec::new(); // (top, bottom, od, id)
     let mut top = 0.0;
-    let pipe_len = well.depth_m - string.bha_length_m();
+    let pipe_len = well.bit_depth_m - string.bha_length_m();
     string_parts.push((
         0.0,
         pipe_len,
@@ -100,8 +100,8 @@ pub fn annular_sections(well: &Well, string: &DrillString) -> Vec<AnnularSection
     if shoe > 0.0 {
         hole_parts.push((0.0, shoe, well.casing_inner_diameter_m));
     }
-    if shoe < well.depth_m {
-        hole_parts.push((shoe, well.depth_m, well.hole_diameter_m));
+    if shoe < well.bit_depth_m {
+        hole_parts.push((shoe, well.bit_depth_m, well.hole_diameter_m));
     }
     let mut out = Vec::new();
     for &(st, sb, od, id) in &string_parts {
@@ -138,12 +138,12 @@ pub struct StringMasses {
 }
 
 impl StringMasses {
-    /// The masses of `string` hanging in `well` (bit at `well.depth_m`) in mud of density
+    /// The masses of `string` hanging in `well` (bit at `well.bit_depth_m`) in mud of density
     /// `mud_density_kg_m3`.
     pub fn new(well: &Well, string: &DrillString, mud_density_kg_m3: f64) -> Self {
         let g = crate::GRAVITY_M_S2;
         let bf = buoyancy_factor(mud_density_kg_m3, string.steel_density_kg_m3);
-        let pipe_length_m = well.depth_m - string.bha_length_m();
+        let pipe_length_m = well.bit_depth_m - string.bha_length_m();
         let pipe_steel_mass_kg = string.pipe_mass_per_length_kg_m * pipe_length_m;
         let bha_steel_mass_kg: f64 = string.bha.iter().map(|b| b.mass_kg).sum();
         Self {
@@ -172,7 +172,7 @@ pub enum PipeEnd {
 pub struct Well {
     /// Measured bit depth at the start of the run (`well.bit_depth`, default on bottom);
     /// the string is this long.
-    pub depth_m: f64,
+    pub bit_depth_m: f64,
     /// Measured hole (total) depth (`well.depth`): the bit cannot go below it.
     pub hole_depth_m: f64,
     /// Open-hole (bit) diameter below the casing shoe.

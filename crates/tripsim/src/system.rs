@@ -27,7 +27,7 @@ impl Wellbore<'_> {
 
     /// Length of drill pipe: from the surface down to the top of the BHA.
     pub fn pipe_length_m(&self) -> f64 {
-        self.well.depth_m - self.bha_length_m()
+        self.well.bit_depth_m - self.bha_length_m()
     }
 }
 
@@ -62,6 +62,6 @@ impl<'a> DrillingSystem<'a> {
 
     /// Length of drill pipe: from the surface down to the top of the BHA.
     pub fn pipe_length_m(&self) -> f64 {
-        self.well.depth_m - self.bha_length_m()
+        self.well.bit_depth_m - self.bha_length_m()
     }
 }

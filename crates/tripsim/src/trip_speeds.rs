@@ -159,7 +159,7 @@ pub fn window_check(moving: &Margins, at_rest: &Margins) -> WindowCheck {
 /// string shortened at the top).
 pub fn model_at(wb: Wellbore<'_>, bit_depth_m: f64) -> SwabModel {
     let mut well = wb.well.clone();
-    well.depth_m = bit_depth_m;
+    well.bit_depth_m = bit_depth_m;
     let at = Wellbore { well: &well, ..wb };
     SwabModel::new(
         &annular_sections(at.well, at.string),
@@ -196,7 +196,7 @@ pub fn steady_swab(
         )));
     }
     let speed_m_s = average_speed_m_s * peak_factor;
-    let depth = wb.well.depth_m;
+    let depth = wb.well.bit_depth_m;
     let model = model_at(wb, depth);
     let tvd = wb.well.true_vertical_depth_m(depth);
     let dp = model.pressure_pa(speed_m_s);
@@ -517,7 +517,7 @@ mod tests {
     #[test]
     fn bit_in_casing_pulling_limit_is_set_at_the_shoe() {
         let mut s = paper();
-        s.well.depth_m = 1000.0;
+        s.well.bit_depth_m = 1000.0;
         let allowance = 2_160_537.8;
         let env = envelope(s.wellbore(), 1000.0).unwrap();
         let r = &env.rows[0];
@@ -683,7 +683,7 @@ mod tests {
         let closed = gel_breaking(s.wellbore());
         assert_eq!(closed.bore_pa, None);
         assert_eq!(closed.governing, GelPath::Annulus);
-        let model = model_at(s.wellbore(), s.well.depth_m);
+        let model = model_at(s.wellbore(), s.well.bit_depth_m);
         assert!((closed.pressure_pa / model.gel_breaking_pressure_pa() - 1.0).abs() < 1e-12);
         let mut open = paper();
         open.string.end = crate::swab::PipeEnd::Open;
@@ -693,7 +693,7 @@ mod tests {
         let tau = s.mud.gel_strength_pa;
         let by_hand = 4.0 * tau * (4350.0 / 0.0925 + 150.0 / (2.8125 * 0.0254));
         assert!((bore / by_hand - 1.0).abs() < 1e-12, "{bore} vs {by_hand}");
-        let model = model_at(open.wellbore(), open.well.depth_m);
+        let model = model_at(open.wellbore(), open.well.bit_depth_m);
         assert!((g.pressure_pa / model.gel_breaking_pressure_pa() - 1.0).abs() < 1e-12);
         assert_eq!(g.pressure_pa, bore.min(g.annulus_pa));
     }

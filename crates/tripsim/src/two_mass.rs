@@ -175,7 +175,7 @@ impl TwoMass {
             mud,
             hoist,
             mud_density_kg_m3: s.mud.density_kg_m3,
-            bit_depth_m: s.well.depth_m,
+            bit_depth_m: s.well.bit_depth_m,
             cos_inclination: cos_i,
             hole_depth_m: s.well.hole_depth_m,
             crown_to_block_m: s.rig.line.crown_to_block_m,

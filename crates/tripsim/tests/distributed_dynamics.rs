@@ -58,7 +58,7 @@ fn without_viscous_swab(mut s: Scenario) -> Scenario {
 /// room below the bit, which nothing holds (the model has no contact with the rock) and
 /// which the first wave moves down by micrometres.
 fn quiet(mut s: Scenario) -> Scenario {
-    s.well.hole_depth_m = s.well.depth_m + 100.0;
+    s.well.hole_depth_m = s.well.bit_depth_m + 100.0;
     s.well.inclination_rad = 0.0;
     s.friction.normal_force = NormalForceModel::Inclination;
     s.rig.guide_normal_force_n = 0.0;
@@ -650,7 +650,7 @@ fn the_rock_holds_a_bit_resting_on_bottom() {
     s.solver.duration_s = 2.6;
     s.solver.output_interval_s = 0.002;
     let on_bottom = run(&s, Mesh::ElementLength(10.0), None);
-    s.well.hole_depth_m = s.well.depth_m + 100.0;
+    s.well.hole_depth_m = s.well.bit_depth_m + 100.0;
     let room = run(&s, Mesh::ElementLength(10.0), None);
     let lowest = |r: &DistributedRun| r.trace.y_m.iter().copied().fold(0.0f64, f64::min);
     eprintln!(

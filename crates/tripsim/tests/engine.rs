@@ -29,7 +29,7 @@ fn paper() -> Scenario {
 /// free end: the bit vibrates about its depth).
 fn plain_string(loss_factor: f64) -> Scenario {
     let mut s = paper();
-    s.well.hole_depth_m = s.well.depth_m + 100.0;
+    s.well.hole_depth_m = s.well.bit_depth_m + 100.0;
     s.string.bha[0].length_m = 0.0;
     s.string.bha[0].mass_kg = 0.0;
     let area = ring_area(

@@ -19,7 +19,7 @@ fn paper_with(sets: &[&str]) -> Scenario {
 /// No damping, no friction, no mud resistance: a conservative system, with room below
 /// the bit to vibrate.
 fn conservative(mut s: Scenario) -> Scenario {
-    s.well.hole_depth_m = s.well.depth_m + 100.0;
+    s.well.hole_depth_m = s.well.bit_depth_m + 100.0;
     s.damping.viscous_coefficient_n_s_m = 0.0;
     s.damping.loss_factor = 0.0;
     s.rig.guide_normal_force_n = 0.0;

@@ -65,7 +65,7 @@ fn scenario(c: &Case) -> Scenario {
     s.solver.duration_s = 50.0;
     s.solver.output_interval_s = 0.02;
     // Room below the bit to run in 20 m.
-    s.well.hole_depth_m = s.well.depth_m + 50.0;
+    s.well.hole_depth_m = s.well.bit_depth_m + 50.0;
     s
 }
 

@@ -276,7 +276,7 @@ impl Scenario {
 
     /// Length of drill pipe: from the surface down to the top of the BHA.
     pub fn pipe_length_m(&self) -> f64 {
-        self.well.depth_m - self.bha_length_m()
+        self.well.bit_depth_m - self.bha_length_m()
     }
 }
 

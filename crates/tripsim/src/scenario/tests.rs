@@ -173,3 +173,18 @@ fn fann_readings_as_the_rheology_needs_them() {
         crate::rheology::RheologyKind::HerschelBulkley
     );
 }
+
+/// The validated well names its two depths for what they are: the trip-in example's bit
+/// starts at 164 m in a 4500 m hole, and the scenario (as summary.json and `check --json`
+/// print it) says `bit_depth_m` 164 and `hole_depth_m` 4500, with no bare `depth_m`.
+#[test]
+fn validated_well_names_bit_and_hole_depth() {
+    let text = include_str!("../../../../examples/trip-in-4500m.toml");
+    let f = ScenarioFile::from_toml_str(text).unwrap();
+    assert_eq!(f.well.bit_depth_m, 164.0);
+    assert_eq!(f.well.hole_depth_m, 4500.0);
+    let json = serde_json::to_value(&f.well).unwrap();
+    assert_eq!(json["bit_depth_m"], 164.0);
+    assert_eq!(json["hole_depth_m"], 4500.0);
+    assert!(json.get("depth_m").is_none(), "{json}");
+}

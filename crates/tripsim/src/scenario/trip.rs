@@ -283,7 +283,7 @@ fn direction_of(t: &RawTrip) -> Result<TripDirection, ScenarioError> {
 fn start_depth_m(t: &RawTrip, well: &super::Well, bha_m: f64) -> Result<f64, ScenarioError> {
     let from_m = match &t.from {
         Some(q) => positive_si("trip.from", q, Dimension::Length, "bit depth")?,
-        None => well.depth_m,
+        None => well.bit_depth_m,
     };
     if from_m > well.hole_depth_m {
         return Err(ScenarioError::new(

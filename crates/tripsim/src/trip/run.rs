@@ -495,7 +495,7 @@ pub fn workload(s: &Scenario) -> Result<TripWorkload, TripError> {
 /// takes from the slack-off load.
 pub fn steady_mud_drag_n(s: &Scenario, bit_depth_m: f64, speed_m_s: f64) -> f64 {
     let mut well = s.well.clone();
-    well.depth_m = bit_depth_m;
+    well.bit_depth_m = bit_depth_m;
     let annulus = crate::geometry::annular_sections(&well, &s.string);
     SwabModel::for_dynamics(&annulus, &s.mud.swab_settings(s.string.end))
         .resisting_force_n(speed_m_s.abs())
@@ -510,7 +510,7 @@ fn build(
     stand: usize,
 ) -> Result<StringModel, TripError> {
     let mut sc = s.clone();
-    sc.well.depth_m = bit_depth_m;
+    sc.well.bit_depth_m = bit_depth_m;
     sc.mud.gel_strength_pa = gel_pa;
     builder::build(sc.system(), mesh).map_err(|source| TripError::Model { stand, source })
 }

@@ -118,7 +118,7 @@ fn block_speed(h: &RawHoist, well: &Well, rig: Option<&Rig>) -> Result<HoistInpu
             ));
         }
     }
-    let room_below_m = well.hole_depth_m - well.depth_m;
+    let room_below_m = well.hole_depth_m - well.bit_depth_m;
     if speed_m_s < 0.0 && travel_m > room_below_m {
         let reason = if room_below_m <= 0.0 {
             format!(
@@ -133,20 +133,20 @@ fn block_speed(h: &RawHoist, well: &Well, rig: Option<&Rig>) -> Result<HoistInpu
                  starts at {} m (`well.bit_depth`), {} m above the bottom \
                  ({} m, `well.depth`)",
                 num(travel_m),
-                num(well.depth_m),
+                num(well.bit_depth_m),
                 num(room_below_m),
                 num(well.hole_depth_m)
             )
         };
         return Err(ScenarioError::new("hoist.travel", reason));
     }
-    if speed_m_s > 0.0 && travel_m >= well.depth_m {
+    if speed_m_s > 0.0 && travel_m >= well.bit_depth_m {
         return Err(ScenarioError::new(
             "hoist.travel",
             format!(
                 "pulling {} m would pull the bit out of the hole (bit at {} m)",
                 num(travel_m),
-                num(well.depth_m)
+                num(well.bit_depth_m)
             ),
         ));
     }

@@ -46,7 +46,7 @@ pub(super) fn validate(raw: &RawScenario) -> Result<ScenarioFile, ScenarioError>
         .as_ref()
         .map(solver::validate_solver)
         .transpose()?;
-    let model = model::validate_model(raw.model.as_ref(), well.depth_m, raw.damping.as_ref())?;
+    let model = model::validate_model(raw.model.as_ref(), well.bit_depth_m, raw.damping.as_ref())?;
     let mut file = ScenarioFile {
         well,
         string,

@@ -216,7 +216,7 @@ pub(crate) fn check_two_mass_start(s: &Scenario) -> Result<(), ScenarioError> {
         return Ok(());
     };
     let on_bottom =
-        s.well.hole_depth_m - s.well.depth_m <= crate::simulation::BIT_DEPTH_ALLOWANCE_M;
+        s.well.hole_depth_m - s.well.bit_depth_m <= crate::simulation::BIT_DEPTH_ALLOWANCE_M;
     if !on_bottom || speed_m_s == 0.0 {
         return Ok(());
     }

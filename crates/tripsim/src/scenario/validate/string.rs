@@ -14,7 +14,7 @@ pub const DEFAULT_YOUNGS_MODULUS_PA: f64 = 207e9;
 
 /// The `[string]` table, in the validated `well`.
 pub(super) fn validate_string(s: &RawString, well: &Well) -> Result<DrillString, ScenarioError> {
-    let depth_m = well.depth_m;
+    let depth_m = well.bit_depth_m;
     let od = positive(
         "string.pipe_od",
         si("string.pipe_od", &s.pipe_od, Dimension::Length)?,

@@ -292,7 +292,7 @@ pub(super) fn validate_well(w: &RawWell) -> Result<Well, ScenarioError> {
         "trip margin",
     )?;
     Ok(Well {
-        depth_m,
+        bit_depth_m: depth_m,
         hole_depth_m,
         hole_diameter_m,
         casing_inner_diameter_m,
