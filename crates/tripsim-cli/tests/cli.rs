@@ -107,7 +107,7 @@ fn run_writes_every_output_file() {
     ] {
         assert!(num(&summary, &format!("/{key}")).is_finite(), "{key}");
     }
-    assert_eq!(num(&summary, "/scenario/well/depth_m"), 4500.0);
+    assert_eq!(num(&summary, "/scenario/well/bit_depth_m"), 4500.0);
     // The BHA is stuck until its breakaway and moving at the first row at or after it.
     let breakaway = num(&summary, "/bha_breakaway_time_s");
     let (t, stuck) = (col("t_s"), col("bha_stuck"));
@@ -782,7 +782,7 @@ fn work_past_the_bounds_is_refused_naming_the_key() {
 /// Work past the memory bound (4 GB) is refused with and without `--allow-long`, which
 /// lifts the time bound only (unchecked, an output interval of 1e-9 s with --allow-long
 /// would abort allocating 480 GB). 6e10 + 1 rows of 170 bytes are 10 TB; 1e9 s at 0.01 s, 1e11 rows,
-/// 17 TB; the envelope at 1e-9 m, 4.35e12 depths of 170 bytes, 740 TB.
+/// 17 TB; the envelope at 1e-9 m, 4.35e12 depths of 215 bytes, 940 TB.
 #[test]
 fn memory_past_the_bound_is_refused_even_with_allow_long() {
     let dir = tempfile::tempdir().unwrap();
@@ -797,7 +797,7 @@ fn memory_past_the_bound_is_refused_even_with_allow_long() {
         ),
         (
             &["envelope", "--step", "1e-9 m"],
-            "--step: 1e-9 m would need about 740 TB of memory for 4.35e12 bit depths",
+            "--step: 1e-9 m would need about 940 TB of memory for 4.35e12 bit depths",
         ),
     ];
     for (args, message) in cases {

@@ -201,7 +201,7 @@ def test_runs_past_the_bounds_are_refused_as_the_cli_refuses_them(cli):
     case = {"case": 0, "overrides": ["solver.output_interval=1e-9 s"]}
     with pytest.raises(ValueError, match="never the memory bound"):
         tripsim.run_case(tripsim.Scenario.default(), case, allow_long=True)
-    with pytest.raises(ValueError, match="would need about 740 TB of memory for 4.35e12 bit depths"):
+    with pytest.raises(ValueError, match="would need about 940 TB of memory for 4.35e12 bit depths"):
         tripsim.envelope(tripsim.Scenario.default(), step=1e-9, allow_long=True)
 
 
