@@ -16,6 +16,7 @@ use std::path::Path;
 use tripsim::scenario::trip::TripDirection;
 use tripsim::scenario::Scenario;
 use tripsim::trip::{plan::static_loads, run::steady_mud_drag_n, TripRun};
+use tripsim::GRAVITY_M_S2;
 
 const WIDTH: u32 = 1200;
 const HEIGHT: u32 = 700;
@@ -385,36 +386,79 @@ fn emw_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<'static
     let emw: Vec<(f64, f64)> = (0..tr.len())
         .map(|i| (tr.bit_depth_m[i], tr.emw_kg_m3[i]))
         .collect();
+    let (e_lo, e_hi) = emw
+        .iter()
+        .fold((s.mud.density_kg_m3, s.mud.density_kg_m3), |(lo, hi), p| {
+            (lo.min(p.1), hi.max(p.1))
+        });
     let mut window = vec![series(emw, "EMW at the bit", BLUE, Style::Line)];
+    // The window is the formation's: drawn only over the exposed open hole (shoe to hole
+    // depth), where the verdict checks it, as EMWs of the edges the library computes (a
+    // pressure profile's edges are linear in pressure, not in EMW: sampled finely).
     let well = &s.well;
-    let flat = |v: f64| vec![(d_lo, v), (d_hi, v)];
-    if let Some(p) = well.pore_pressure_emw_kg_m3 {
-        window.push(series(flat(p), "pore pressure", RED, Style::Line));
+    let w = tripsim::formation::FormationWindow::of(well);
+    let (top, bottom) = (w.top_m, w.bottom_m);
+    let cos_i = well.inclination_rad.cos();
+    let margin = well.trip_margin_kg_m3;
+    let n = 200;
+    let depths: Vec<f64> = (0..=n)
+        .map(|k| top + (bottom - top) * k as f64 / n as f64)
+        .filter(|&md| md > 0.0)
+        .collect();
+    let edge = |pick: fn((Option<f64>, Option<f64>)) -> Option<f64>, shift: f64| {
+        depths
+            .iter()
+            .filter_map(|&md| {
+                pick(w.edges_at(md)).map(|pa| (md, pa / (GRAVITY_M_S2 * md * cos_i) + shift))
+            })
+            .collect::<Vec<_>>()
+    };
+    if w.has_lower() {
         window.push(series(
-            flat(p + well.trip_margin_kg_m3),
-            "pore + trip margin",
+            edge(|e| e.0, -margin),
+            "pore pressure (open hole)",
+            RED,
+            Style::Line,
+        ));
+        window.push(series(
+            edge(|e| e.0, 0.0),
+            "pore + trip margin (open hole)",
             RED,
             Style::Dashed,
         ));
     }
-    if let Some(f) = well.fracture_pressure_emw_kg_m3 {
-        window.push(series(flat(f), "fracture pressure", PURPLE, Style::Line));
+    if w.has_upper() {
         window.push(series(
-            flat(f - well.trip_margin_kg_m3),
-            "fracture - trip margin",
+            edge(|e| e.1, margin),
+            "fracture pressure (open hole)",
+            PURPLE,
+            Style::Line,
+        ));
+        window.push(series(
+            edge(|e| e.1, 0.0),
+            "fracture - trip margin (open hole)",
             PURPLE,
             Style::Dashed,
         ));
     }
+    if well.casing_shoe_depth_m > 0.0 {
+        let shoe = well.casing_shoe_depth_m;
+        window.push(series(
+            vec![(shoe, e_lo), (shoe, e_hi)],
+            "casing shoe: no formation exposed above it",
+            GREY,
+            Style::Line,
+        ));
+    }
     window.push(series(
-        flat(s.mud.density_kg_m3),
+        vec![(d_lo, s.mud.density_kg_m3), (d_hi, s.mud.density_kg_m3)],
         "mud density",
         GREY,
         Style::Dashed,
     ));
     Chart {
         stem: "emw",
-        title: "Equivalent mud weight at the bit against bit depth",
+        title: "EMW at the bit against bit depth; the window over the open hole",
         x_label: "bit depth [m]",
         y_label: "EMW [kg/m3]",
         series: window,
