@@ -1,0 +1,167 @@
+//! The trip examples as a user runs them (`tripsim trip examples/...`), on the
+//! finite-element string each names: their stands and verdicts pinned, and each verdict
+//! against a hand calculation at its critical depth.
+//!
+//! The pinned numbers are the simulator's (10 m elements at the Courant step); a change of
+//! the physics moves them and must say why. The hand checks are independent of it: the
+//! hydrostatic overbalance of the mud over pore pressure plus the trip margin, EMWs
+//! converted by 1 ppg = 119.826427 kg/m3, g = 9.80665 m/s2, TVD = MD cos 5 deg.
+
+use tripsim::scenario::Scenario;
+use tripsim::trip::{run, TripRun};
+
+const TRIP_OUT: &str = include_str!("../../../examples/trip-out-4500m.toml");
+const TRIP_IN: &str = include_str!("../../../examples/trip-in-4500m.toml");
+const FAST: &str = include_str!("../../../examples/trip-out-fast.toml");
+
+const G: f64 = 9.80665;
+const PPG: f64 = 119.826427;
+
+fn trip(text: &str, sets: &[&str]) -> TripRun {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let s = Scenario::from_toml_str_with_overrides(text, &sets).unwrap_or_else(|e| panic!("{e}"));
+    run(&s, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Stands below pore + margin, in order.
+fn below(r: &TripRun) -> Vec<usize> {
+    r.stands
+        .iter()
+        .filter(|s| s.below_pore_margin)
+        .map(|s| s.number)
+        .collect()
+}
+
+/// Overbalance of the 1260 kg/m3 mud over pore + margin (9.6 + 0.3 ppg = 1186.2816
+/// kg/m3) at measured depth `md`, Pa: 73.7184 kg/m3 x g x md cos 5 deg.
+fn overbalance_pa(md: f64) -> f64 {
+    (1260.0 - 9.9 * PPG) * G * md * 5f64.to_radians().cos()
+}
+
+fn kpa(x: f64) -> f64 {
+    x / 1e3
+}
+
+/// The trip out of the 4500 m well at 0.7 m/s (drawworks-capped near bottom), filled by
+/// the rule: no stand leaves the window. The least margin to pore + margin is at the
+/// 3000 m shoe, where the overbalance is smallest (2.162 MPa by hand), with the bit in
+/// the casing, the hole's level down by three unfilled stands and the stand's swab
+/// acting on the whole open hole below the bit.
+#[test]
+fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
+    let r = trip(TRIP_OUT, &[]);
+    assert_eq!(r.stands.len(), 155);
+    assert!(r.summary.violations.is_empty(), "{:?}", r.summary.violations);
+    let w = r.summary.min_pore_margin.unwrap();
+    eprintln!(
+        "least pore margin {:.1} kPa at {} m, stand {}",
+        kpa(w.value_pa),
+        w.depth_m,
+        w.stand
+    );
+    assert_eq!(w.depth_m, 3000.0);
+    assert_eq!(w.stand, 56);
+    assert!((kpa(w.value_pa) - 61.0).abs() < 1.0, "{}", w.value_pa);
+    // The margin at the shoe is the shoe's overbalance less the level's loss and the swab,
+    // so the level and swab of stand 56 must take up all but 61 kPa of 2.162 MPa: stand
+    // 56 is the 4th stand after the fill of stand 52 (3 stands' level, 385.6 kPa, by the
+    // fill-rule test) with its bit in the casing, its whole swab acting below the shoe.
+    let st = &r.stands[55];
+    assert!(st.bit_start_m < 3000.0, "{}", st.bit_start_m);
+    let level_pa = 3.0 * 128_538.0;
+    let hand = overbalance_pa(3000.0) - level_pa - st.max_swab_pa;
+    eprintln!(
+        "stand 56: overbalance {:.1} kPa, swab {:.1} kPa, hand margin {:.1} kPa",
+        kpa(overbalance_pa(3000.0)),
+        kpa(st.max_swab_pa),
+        kpa(hand)
+    );
+    // The level keeps falling while the stand moves (its steel leaves the hole), so at
+    // the least margin the level's loss is at least the three stands' and at most four:
+    // the margin is at most the hand value and within one stand's level loss of it.
+    assert!(w.value_pa <= hand + 1.0, "{} vs {hand}", w.value_pa);
+    assert!(w.value_pa >= hand - 128_538.0, "{} vs {hand}", w.value_pa);
+    // The headline loads.
+    let peak = r.summary.peak_hook_load;
+    assert_eq!(peak.stand, 1);
+    assert!((peak.value / 1e3 - 1757.6).abs() < 0.5, "{}", peak.value);
+    assert_eq!(r.summary.max_swab.stand, 1);
+    assert!((kpa(r.summary.max_swab.value) - 2434.3).abs() < 1.0);
+}
+
+/// The trip in: surge is checked against the fracture side and swab (the lift from the
+/// slips) against the pore side; neither edge is crossed. The least pore margin is at the
+/// shoe (stand 88), the largest surge at the last stand, on bottom.
+#[test]
+fn trip_in_example_passes() {
+    let r = trip(TRIP_IN, &[]);
+    assert_eq!(r.stands.len(), 154);
+    assert!(r.summary.violations.is_empty(), "{:?}", r.summary.violations);
+    let w = r.summary.min_pore_margin.unwrap();
+    eprintln!(
+        "least pore margin {:.1} kPa at {} m, stand {}",
+        kpa(w.value_pa),
+        w.depth_m,
+        w.stand
+    );
+    assert_eq!((w.depth_m, w.stand), (3000.0, 88));
+    assert!((kpa(w.value_pa) - 1331.0).abs() < 1.0, "{}", w.value_pa);
+    let f = r.summary.max_fracture_excess.unwrap();
+    assert_eq!((f.depth_m, f.stand), (3000.0, 102));
+    assert!((kpa(f.value_pa) + 10683.0).abs() < 1.0, "{}", f.value_pa);
+    assert_eq!(r.summary.max_surge.stand, 154);
+    assert!((kpa(r.summary.max_surge.value) - 3426.8).abs() < 1.0);
+}
+
+/// The example that fails on purpose: 1.2 m/s off bottom (the drawworks caps it at
+/// 1.08-1.13 m/s), a progressive gel. Stands 1-8 and 10 take the open hole below pore +
+/// margin, each at the bit (the swab is largest there and the open hole's overbalance is
+/// 3.24 MPa); stand 9, the first after a fill, passes. Stand 1 is the worst: it breaks the
+/// 30-minute gel, and its margin is the bit's overbalance less its swab (by hand to the
+/// little level lost before the peak). At 0.7 m/s the same ten stands pass; without the
+/// 30-minute gel stand 1 fails by less (the progressive gel's share).
+#[test]
+fn fast_trip_example_fails_at_the_bit_and_passes_at_the_examples_speed() {
+    let r = trip(FAST, &[]);
+    assert_eq!(r.stands.len(), 10);
+    assert_eq!(below(&r), vec![1, 2, 3, 4, 5, 6, 7, 8, 10]);
+    let w = r.summary.min_pore_margin.unwrap();
+    eprintln!(
+        "least pore margin {:.1} kPa at {} m, stand {}",
+        kpa(w.value_pa),
+        w.depth_m,
+        w.stand
+    );
+    assert_eq!(w.stand, 1);
+    assert!(w.depth_m > 4490.0, "at the bit: {}", w.depth_m);
+    assert!((kpa(w.value_pa) + 539.4).abs() < 1.0, "{}", w.value_pa);
+    let st = &r.stands[0];
+    let hand = overbalance_pa(w.depth_m) - st.max_swab_pa;
+    eprintln!(
+        "stand 1: overbalance {:.1} kPa - swab {:.1} kPa = {:.1} kPa",
+        kpa(overbalance_pa(w.depth_m)),
+        kpa(st.max_swab_pa),
+        kpa(hand)
+    );
+    assert!((w.value_pa - hand).abs() < 10_000.0, "{} vs {hand}", w.value_pa);
+    // Each failing stand fails at its bit.
+    for st in r.stands.iter().filter(|s| s.below_pore_margin) {
+        let z = st.pore_critical_depth_m.unwrap();
+        assert!(
+            z <= st.bit_start_m && z >= st.bit_end_m - 1.0,
+            "stand {}: {z} m",
+            st.number
+        );
+    }
+    // The example's own speed passes.
+    let slow = trip(FAST, &["trip.speed=\"0.7 m/s\""]);
+    assert!(below(&slow).is_empty());
+    let w = slow.summary.min_pore_margin.unwrap();
+    assert_eq!((w.depth_m, w.stand), (3000.0, 4));
+    assert!((kpa(w.value_pa) - 339.7).abs() < 1.0, "{}", w.value_pa);
+    // Without the progressive gel (the 10-min gel at the start), stand 1 fails by less.
+    let flat = trip(FAST, &["mud.gel_30min=\"20 lbf/100ft2\""]);
+    let m1 = flat.stands[0].min_pore_margin_pa.unwrap();
+    eprintln!("stand 1 with the 10-min gel: {:.1} kPa", kpa(m1));
+    assert!((kpa(m1) + 402.4).abs() < 1.0, "{m1}");
+}
