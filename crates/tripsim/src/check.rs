@@ -24,7 +24,14 @@ pub fn document(file: &ScenarioFile) -> Result<serde_json::Value, crate::trip::T
             file.wellbore()
         ))),
     });
-    if let Ok(s) = file.clone().into_run() {
+    // With every run table given, the run's own checks (a fixed step above the stable
+    // step, the two-mass start) are errors here too, as for `tripsim check`.
+    let run = if file.missing_run_tables().is_empty() {
+        Some(file.clone().into_run()?)
+    } else {
+        None
+    };
+    if let Some(s) = run {
         let derived = s.two_mass().report(s.system());
         doc["derived"] = to_value(serde_json::to_value(derived));
         let loads =
@@ -42,4 +49,26 @@ pub fn document(file: &ScenarioFile) -> Result<serde_json::Value, crate::trip::T
         }
     }
     Ok(doc)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fixed step above the stable step (0.002054 s on the paper case's 10 m elements) is
+    /// refused by the check document as by the run, naming the key.
+    #[test]
+    fn the_document_refuses_what_the_run_refuses() {
+        let text = include_str!("../../../examples/paper-4500m.toml");
+        let sets = [
+            "model.kind=\"distributed\"".to_string(),
+            "model.time_step=\"1 s\"".to_string(),
+        ];
+        let file = ScenarioFile::from_toml_str_with_overrides(text, &sets).unwrap();
+        let e = document(&file).unwrap_err();
+        assert!(e.to_string().contains("model.time_step"), "{e}");
+        let minimal = include_str!("../../../examples/surge-minimal.toml");
+        let doc = document(&ScenarioFile::from_toml_str(minimal).unwrap()).unwrap();
+        assert!(doc.get("derived").is_none());
+    }
 }

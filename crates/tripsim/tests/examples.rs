@@ -51,7 +51,11 @@ fn kpa(x: f64) -> f64 {
 fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
     let r = trip(TRIP_OUT, &[]);
     assert_eq!(r.stands.len(), 155);
-    assert!(r.summary.violations.is_empty(), "{:?}", r.summary.violations);
+    assert!(
+        r.summary.violations.is_empty(),
+        "{:?}",
+        r.summary.violations
+    );
     let w = r.summary.min_pore_margin.unwrap();
     eprintln!(
         "least pore margin {:.1} kPa at {} m, stand {}",
@@ -96,7 +100,11 @@ fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
 fn trip_in_example_passes() {
     let r = trip(TRIP_IN, &[]);
     assert_eq!(r.stands.len(), 154);
-    assert!(r.summary.violations.is_empty(), "{:?}", r.summary.violations);
+    assert!(
+        r.summary.violations.is_empty(),
+        "{:?}",
+        r.summary.violations
+    );
     let w = r.summary.min_pore_margin.unwrap();
     eprintln!(
         "least pore margin {:.1} kPa at {} m, stand {}",
@@ -143,7 +151,11 @@ fn fast_trip_example_fails_at_the_bit_and_passes_at_the_examples_speed() {
         kpa(st.max_swab_pa),
         kpa(hand)
     );
-    assert!((w.value_pa - hand).abs() < 10_000.0, "{} vs {hand}", w.value_pa);
+    assert!(
+        (w.value_pa - hand).abs() < 10_000.0,
+        "{} vs {hand}",
+        w.value_pa
+    );
     // Each failing stand fails at its bit.
     for st in r.stands.iter().filter(|s| s.below_pore_margin) {
         let z = st.pore_critical_depth_m.unwrap();
