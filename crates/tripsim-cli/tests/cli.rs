@@ -279,14 +279,12 @@ impl Drop for Spawned {
     }
 }
 
-/// An interrupted write removes its temporary folder: spawn a run whose files take a few
-/// seconds to write, wait until the temporary folder appears, then send SIGINT.
+/// A run into `out` whose 300 001 rows take a few seconds to write: long enough to
+/// interrupt or kill while its temporary folder exists.
 #[cfg(unix)]
-#[test]
-fn an_interrupted_write_leaves_nothing_behind() {
-    let dir = tempfile::tempdir().unwrap();
-    let mut child = Spawned::new(
-        dir.path(),
+fn slow_writing_run(dir: &std::path::Path) -> Spawned {
+    Spawned::new(
+        dir,
         &[
             "run",
             "--set",
@@ -296,7 +294,16 @@ fn an_interrupted_write_leaves_nothing_behind() {
             "--out",
             "out",
         ],
-    );
+    )
+}
+
+/// An interrupted write removes its temporary folder: spawn a run whose files take a few
+/// seconds to write, wait until the temporary folder appears, then send SIGINT.
+#[cfg(unix)]
+#[test]
+fn an_interrupted_write_leaves_nothing_behind() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut child = slow_writing_run(dir.path());
     let started = std::time::Instant::now();
     let staging = || {
         listing(dir.path())
@@ -994,18 +1001,7 @@ fn out_with_a_trailing_dot_is_the_folder_itself() {
 #[test]
 fn a_folder_left_by_sigkill_is_removed_by_the_next_run() {
     let dir = tempfile::tempdir().unwrap();
-    let mut child = Spawned::new(
-        dir.path(),
-        &[
-            "run",
-            "--set",
-            "solver.duration=30 s",
-            "--set",
-            "solver.output_interval=0.0001 s",
-            "--out",
-            "out",
-        ],
-    );
+    let mut child = slow_writing_run(dir.path());
     let started = std::time::Instant::now();
     let staged = || {
         listing(dir.path())

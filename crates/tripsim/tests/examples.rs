@@ -42,6 +42,18 @@ fn kpa(x: f64) -> f64 {
     x / 1e3
 }
 
+/// The trip's least margin to pore + margin over the open hole, printed for the log.
+fn least_pore_margin(r: &TripRun) -> tripsim::trip::run::WorstMargin {
+    let w = r.summary.min_pore_margin.unwrap();
+    eprintln!(
+        "least pore margin {:.1} kPa at {} m, stand {}",
+        kpa(w.value_pa),
+        w.depth_m,
+        w.stand
+    );
+    w
+}
+
 /// The trip out of the 4500 m well at 0.7 m/s (drawworks-capped near bottom), filled by
 /// the rule: no stand leaves the window. The least margin to pore + margin is at the
 /// 3000 m shoe, where the overbalance is smallest (2.162 MPa by hand), with the bit in
@@ -56,13 +68,7 @@ fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
         "{:?}",
         r.summary.violations
     );
-    let w = r.summary.min_pore_margin.unwrap();
-    eprintln!(
-        "least pore margin {:.1} kPa at {} m, stand {}",
-        kpa(w.value_pa),
-        w.depth_m,
-        w.stand
-    );
+    let w = least_pore_margin(&r);
     assert_eq!(w.depth_m, 3000.0);
     assert_eq!(w.stand, 56);
     assert!((kpa(w.value_pa) - 61.0).abs() < 1.0, "{}", w.value_pa);
@@ -105,13 +111,7 @@ fn trip_in_example_passes() {
         "{:?}",
         r.summary.violations
     );
-    let w = r.summary.min_pore_margin.unwrap();
-    eprintln!(
-        "least pore margin {:.1} kPa at {} m, stand {}",
-        kpa(w.value_pa),
-        w.depth_m,
-        w.stand
-    );
+    let w = least_pore_margin(&r);
     assert_eq!((w.depth_m, w.stand), (3000.0, 88));
     assert!((kpa(w.value_pa) - 1331.0).abs() < 1.0, "{}", w.value_pa);
     let f = r.summary.max_fracture_excess.unwrap();
@@ -133,13 +133,7 @@ fn fast_trip_example_fails_at_the_bit_and_passes_at_the_examples_speed() {
     let r = trip(FAST, &[]);
     assert_eq!(r.stands.len(), 10);
     assert_eq!(below(&r), vec![1, 2, 3, 4, 5, 6, 7, 8, 10]);
-    let w = r.summary.min_pore_margin.unwrap();
-    eprintln!(
-        "least pore margin {:.1} kPa at {} m, stand {}",
-        kpa(w.value_pa),
-        w.depth_m,
-        w.stand
-    );
+    let w = least_pore_margin(&r);
     assert_eq!(w.stand, 1);
     assert!(w.depth_m > 4490.0, "at the bit: {}", w.depth_m);
     assert!((kpa(w.value_pa) + 539.4).abs() < 1.0, "{}", w.value_pa);
