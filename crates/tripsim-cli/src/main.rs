@@ -426,8 +426,13 @@ fn run(
             "string_force.csv, string_force.parquet",
         ),
     };
+    let window = if output::draws_window_figure(&scenario) {
+        ", window_margin"
+    } else {
+        ""
+    };
     let files = format!(
-        "{trace_files}, summary.json, displacement, velocity, acceleration, tension, pressure .png/.svg"
+        "{trace_files}, summary.json, displacement, velocity, acceleration, tension, pressure{window} .png/.svg"
     );
     let run = tripsim::run::run_with_progress(&scenario, &mut |f| bar.update(f))
         .map_err(|e| anyhow::anyhow!("simulation of {name} failed: {e}"))?;

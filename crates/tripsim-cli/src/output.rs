@@ -34,7 +34,62 @@ fn write_run_files(
     write_trace(&dir.join("trace.csv"), sim)?;
     write_summary(&dir.join("summary.json"), scenario, model, sim, extra)?;
     write_figures(dir, sim)?;
-    write_pressure_figure(dir, scenario, sim)
+    write_pressure_figure(dir, scenario, sim)?;
+    write_window_figure(dir, scenario, sim)
+}
+
+/// Whether `tripsim run` draws window_margin.png/.svg: the well gives both edges.
+pub fn draws_window_figure(scenario: &Scenario) -> bool {
+    let w = tripsim::formation::FormationWindow::of(&scenario.well);
+    w.has_lower() && w.has_upper()
+}
+
+/// The least margin to each edge of the window over the exposed open hole at each row:
+/// annulus pressure - (pore + margin) and (fracture - margin) - annulus pressure, least
+/// over the open hole (the run's bit pressure change spread along the annulus as its
+/// summary's window check spreads it), against zero, the edge. Drawn when the well gives
+/// both edges.
+fn write_window_figure(dir: &Path, scenario: &Scenario, sim: &Simulation) -> Result<()> {
+    if !draws_window_figure(scenario) {
+        return Ok(());
+    }
+    let w = tripsim::simulation::window_tracker(scenario.system());
+    let tr = &sim.trace;
+    let (mut pore, mut fracture) = (Vec::with_capacity(tr.len()), Vec::with_capacity(tr.len()));
+    for k in 0..tr.len() {
+        let st = tripsim::formation::AnnulusState {
+            pressure_change_pa: tr.swab_pressure_pa[k] + tr.inertial_pressure_pa[k],
+            ..tripsim::formation::AnnulusState::at_rest(w.bit_depth_m - tr.y_m[k], w.gradient_pa_m)
+        };
+        let m = w.window.margins(&w.share, &st);
+        pore.push(m.pore.map_or(f64::NAN, |c| c.margin_pa / 1e6));
+        fracture.push(m.fracture.map_or(f64::NAN, |c| c.margin_pa / 1e6));
+    }
+    let title = format!(
+        "Margin to the window over the open hole, {:.0} m to {:.0} m MD",
+        w.window.top_m, w.window.bottom_m
+    );
+    let marker = sim
+        .summary
+        .bha_breakaway_time_s
+        .map(|t| (t, "BHA breakaway"));
+    crate::plot::write_figure(
+        dir,
+        &Figure {
+            file_stem: "window_margin",
+            title: &title,
+            y_label: "least margin over the open hole [MPa]",
+            x_label: TIME_AXIS,
+            x: &tr.t_s,
+            top: &pore,
+            bottom: &fracture,
+            top_label: "pressure - (pore pressure + trip margin)",
+            bottom_label: "(fracture pressure - trip margin) - pressure",
+            marker,
+            level: Some((0.0, "window edge (below zero: outside)")),
+        },
+    )
+    .context("cannot draw window_margin")
 }
 
 /// A distributed run: the two-mass files for the top and bottom nodes, plus

@@ -362,6 +362,7 @@ pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f6
         "max surge pressure",
         format!("{:.1} kPa", m.max_surge_pressure_pa / 1e3),
     );
+    window_rows(&mut s, m);
     row(
         &mut s,
         "peak acceleration top / BHA",
@@ -409,6 +410,48 @@ pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f6
         ),
     );
     s
+}
+
+/// The run's window rows: the least pore margin and the largest fracture excess over the
+/// exposed open hole and the run, with when and where, and the verdict.
+fn window_rows(s: &mut String, m: &Summary) {
+    use tripsim::units::{from_si, Dimension};
+    let Some(verdict) = m.window_verdict else {
+        return;
+    };
+    let psi = |p: f64| from_si(p, "psi", Dimension::Pressure).unwrap_or(f64::NAN);
+    let at = |v: Option<f64>, t: Option<f64>, md: Option<f64>, tvd: Option<f64>| match (v, t, md, tvd)
+    {
+        (Some(v), Some(t), Some(md), Some(tvd)) => format!(
+            "{:.1} kPa ({:.1} psi) at {t:.3} s, {md:.1} m MD ({tvd:.1} m TVD)",
+            v / 1e3,
+            psi(v)
+        ),
+        _ => "not given".to_string(),
+    };
+    row(
+        s,
+        "least pore margin (open hole)",
+        at(
+            m.min_pore_margin_pa,
+            m.min_pore_margin_time_s,
+            m.pore_critical_depth_m,
+            m.pore_critical_tvd_m,
+        ),
+    );
+    row(
+        s,
+        "largest fracture excess (open hole)",
+        at(
+            m.max_fracture_excess_pa,
+            m.max_fracture_excess_time_s,
+            m.fracture_critical_depth_m,
+            m.fracture_critical_tvd_m,
+        ),
+    );
+    // The hydrostatic alone is not checked apart here: the moving string's verdict.
+    let text = verdict_text(verdict, tripsim::trip_speeds::Verdict::Inside);
+    row(s, "window verdict", text);
 }
 
 /// Progress of a run on standard error: on a terminal a bar that appears once the run has

@@ -128,17 +128,38 @@ impl PressureShare {
     /// at `bit_depth_m`. Where the drops sum to zero (no flow) the share is taken in
     /// proportion to length.
     pub fn of_sections(bit_depth_m: f64, sections: &[SectionReport]) -> Self {
-        let total: f64 = sections.iter().map(|s| s.pressure_change_pa).sum();
+        let drops: Vec<(f64, f64, f64)> = sections
+            .iter()
+            .map(|s| (s.top_m, s.length_m, s.pressure_change_pa))
+            .collect();
+        Self::of_drops(bit_depth_m, &drops)
+    }
+
+    /// The share of the gel-breaking drops: each annular section (surface to the bit at
+    /// `bit_depth_m`) takes 4 tau_g L / (D_h - D_p) ([`crate::swab::gel_breaking_gradient`];
+    /// the gel strength cancels in the share), the pressure that breaks the gel along the
+    /// annulus as the string starts. The share of a run whose hoist prescribes a force
+    /// instead of a speed: its largest pressure change is the breakaway's.
+    pub fn of_gel_breaking(bit_depth_m: f64, sections: &[crate::geometry::AnnularSection]) -> Self {
+        let drops: Vec<(f64, f64, f64)> = sections
+            .iter()
+            .map(|s| {
+                let drop = crate::swab::gel_breaking_gradient(1.0, s.gap_m()) * s.length_m;
+                (s.top_m, s.length_m, drop)
+            })
+            .collect();
+        Self::of_drops(bit_depth_m, &drops)
+    }
+
+    /// The cumulative share of section drops `(top, length, drop)`, surface to bit.
+    fn of_drops(bit_depth_m: f64, sections: &[(f64, f64, f64)]) -> Self {
+        let total: f64 = sections.iter().map(|s| s.2).sum();
         let by_length = !(total.is_finite() && total.abs() > 0.0);
-        let length: f64 = sections.iter().map(|s| s.length_m).sum();
+        let length: f64 = sections.iter().map(|s| s.1).sum();
         let mut points = vec![(bit_depth_m, 0.0)];
         let mut cum = 0.0;
-        for s in sections {
-            cum += if by_length {
-                s.length_m
-            } else {
-                s.pressure_change_pa
-            };
+        for &(top_m, length_m, drop) in sections {
+            cum += if by_length { length_m } else { drop };
             let share = if by_length {
                 if length > 0.0 {
                     cum / length
@@ -148,7 +169,7 @@ impl PressureShare {
             } else {
                 cum / total
             };
-            points.push(((bit_depth_m - (s.top_m + s.length_m)).max(0.0), share));
+            points.push(((bit_depth_m - (top_m + length_m)).max(0.0), share));
         }
         // From the bit up; the last section ends at the bit (share 1 there).
         points.reverse();
@@ -318,6 +339,83 @@ impl FormationWindow {
             }
         }
         out
+    }
+}
+
+/// A least margin of a run with the time it was reached.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct TimedCritical {
+    pub t_s: f64,
+    pub critical: Critical,
+}
+
+/// The window over the exposed open hole tracked over the instants of a single pull
+/// (`tripsim run`): the least pore margin and the least fracture margin (the largest
+/// excess over fracture - margin is its negative), each with its time and critical depth.
+/// The bit's pressure change is spread along the annulus with one share for the run
+/// (module docs); the mud level stays at the surface (the run does not fill the hole and
+/// its bottom-hole pressure has no level term).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WindowTracker {
+    pub window: FormationWindow,
+    pub share: PressureShare,
+    /// Measured bit depth at zero bit displacement.
+    pub bit_depth_m: f64,
+    /// Hydrostatic gradient of the mud per measured metre, rho g cos I, Pa/m.
+    pub gradient_pa_m: f64,
+    /// Pipe speed of the steady model whose section drops make the share (up positive);
+    /// None: the gel-breaking share ([`PressureShare::of_gel_breaking`]).
+    pub share_speed_m_s: Option<f64>,
+    pub least_pore: Option<TimedCritical>,
+    pub least_fracture: Option<TimedCritical>,
+}
+
+impl WindowTracker {
+    pub fn new(
+        window: FormationWindow,
+        share: PressureShare,
+        bit_depth_m: f64,
+        gradient_pa_m: f64,
+        share_speed_m_s: Option<f64>,
+    ) -> Self {
+        Self {
+            window,
+            share,
+            bit_depth_m,
+            gradient_pa_m,
+            share_speed_m_s,
+            least_pore: None,
+            least_fracture: None,
+        }
+    }
+
+    /// Take one instant at time `t_s`: the bit displaced `bit_up_m` up from its start,
+    /// the pressure change `pressure_change_pa` at the bit (swab negative). A margin is
+    /// kept where it is strictly less than the one kept (the first instant on a tie).
+    #[inline]
+    pub fn update(&mut self, t_s: f64, bit_up_m: f64, pressure_change_pa: f64) {
+        let st = AnnulusState {
+            pressure_change_pa,
+            ..AnnulusState::at_rest(self.bit_depth_m - bit_up_m, self.gradient_pa_m)
+        };
+        let m = self.window.margins(&self.share, &st);
+        let keep = |slot: &mut Option<TimedCritical>, c: Option<Critical>| {
+            if let Some(c) = c {
+                if slot.is_none_or(|k| c.margin_pa < k.critical.margin_pa) {
+                    *slot = Some(TimedCritical { t_s, critical: c });
+                }
+            }
+        };
+        keep(&mut self.least_pore, m.pore);
+        keep(&mut self.least_fracture, m.fracture);
+    }
+
+    /// The least margins so far.
+    pub fn margins(&self) -> Margins {
+        Margins {
+            pore: self.least_pore.map(|c| c.critical),
+            fracture: self.least_fracture.map(|c| c.critical),
+        }
     }
 }
 
@@ -563,5 +661,67 @@ mod tests {
             &[section(0.0, 800.0, 0.0), section(800.0, 200.0, 0.0)],
         );
         assert!((still.at(200.0) - 0.8).abs() < 1e-12);
+    }
+    /// The gel-breaking share of the paper's annulus: 4 tau_g L / dD per section, the gel
+    /// strength cancelling. By hand (1 in = 0.0254 m): casing 0-3000 m around 4.5 in pipe,
+    /// gap 8.835 - 4.5 = 4.335 in = 0.110109 m: L/dD = 27 245.729; open hole 3000-4350 m,
+    /// gap 4 in: 13 287.402; collars 4350-4500 m, gap 2 in: 2 952.756; sum 43 485.887.
+    /// At the shoe (1500 m above the bit) 27 245.729 / 43 485.887 = 0.626542; at the top of
+    /// the collars 40 533.131 / 43 485.887 = 0.932099; at 3675 m
+    /// (27 245.729 + 675 / 0.1016) / 43 485.887 = 33 889.430 / 43 485.887 = 0.779320.
+    #[test]
+    fn gel_breaking_share_is_length_over_gap() {
+        let inch = 0.0254;
+        let part = |top_m: f64, length_m: f64, od: f64, hole: f64| crate::geometry::AnnularSection {
+            top_m,
+            length_m,
+            pipe_od_m: od * inch,
+            hole_diameter_m: hole * inch,
+            pipe_id_m: 0.0925,
+        };
+        let s = PressureShare::of_gel_breaking(
+            4500.0,
+            &[
+                part(0.0, 3000.0, 4.5, 8.835),
+                part(3000.0, 1350.0, 4.5, 8.5),
+                part(4350.0, 150.0, 6.5, 8.5),
+            ],
+        );
+        assert!((s.at(1500.0) - 0.626_542).abs() < 1e-6, "{}", s.at(1500.0));
+        assert!((s.at(150.0) - 0.932_099).abs() < 1e-6, "{}", s.at(150.0));
+        assert!((s.at(825.0) - 0.779_320).abs() < 1e-6, "{}", s.at(825.0));
+        assert_eq!(s.at(0.0), 1.0);
+        assert_eq!(s.at(4500.0), 0.0);
+    }
+
+    /// The tracker keeps the least margin over the instants it takes, with its time and
+    /// depth, the first on a tie; the bit's displacement moves the bit up. Bit at 1000 m in
+    /// the casing of the paper's well: every exposed depth takes the whole change, the
+    /// shoe is critical with 2 107 123.6 Pa at rest (module test above) less the swab.
+    #[test]
+    fn tracker_keeps_the_least_margin_and_its_instant() {
+        let mut t = WindowTracker::new(
+            FormationWindow::of(&well()),
+            uniform_share(1000.0),
+            1000.0,
+            gradient(),
+            Some(0.5),
+        );
+        t.update(0.0, 0.0, 0.0);
+        t.update(1.0, 0.2, -0.5e6);
+        t.update(2.0, 0.4, -0.2e6);
+        t.update(3.0, 0.6, -0.5e6);
+        let p = t.least_pore.unwrap();
+        assert_eq!(p.t_s, 1.0);
+        assert_eq!(p.critical.depth_m, 3000.0);
+        assert!((p.critical.margin_pa - 1_607_123.6).abs() < 0.5, "{p:?}");
+        // The fracture side is least at rest (the swab only helps it).
+        assert_eq!(t.least_fracture.unwrap().t_s, 0.0);
+        // A surge raises the pressure everywhere by itself.
+        let rest = t.least_fracture.unwrap().critical.margin_pa;
+        t.update(4.0, 0.6, 0.3e6);
+        let f = t.least_fracture.unwrap();
+        assert_eq!(f.t_s, 4.0);
+        assert!((rest - f.critical.margin_pa - 0.3e6).abs() < 1e-6);
     }
 }

@@ -1,12 +1,17 @@
 //! Running the two-mass model: its event-driven integration with stick-slip switching,
 //! sampled onto the output times.
 
+use crate::formation::{FormationWindow, PressureShare, WindowTracker};
+use crate::geometry::annular_sections;
+use crate::hoisting::HoistInput;
 use crate::integration::SolverSettings;
 use crate::sim::recorder::push_row;
 use crate::sim::two_mass::{StandardTwoMassRecorder, TwoMassSimulator};
 use crate::sim::{ContactForces, Extremes, Instant};
 use crate::system::DrillingSystem;
 use crate::two_mass::{Contact, State, TwoMass};
+use crate::trip_speeds::{model_at, Verdict};
+use crate::GRAVITY_M_S2;
 use serde::Serialize;
 
 /// Numerical trouble during a run: never silent.
@@ -126,6 +131,26 @@ pub struct Summary {
     pub peak_tension_top_n: f64,
     pub peak_tension_bottom_n: f64,
     pub min_tension_bottom_n: f64,
+    /// The annulus pressure against the window pore + margin .. fracture - margin at every
+    /// depth of the exposed open hole (casing shoe to hole depth), at every instant of the
+    /// run ([`crate::formation::WindowTracker`]): null where the run does not check it.
+    pub window_verdict: Option<Verdict>,
+    /// Least of annulus pressure - (pore pressure + trip margin) over the open hole and the
+    /// run (negative: below the edge), Pa; when, and where (measured and true vertical).
+    pub min_pore_margin_pa: Option<f64>,
+    pub min_pore_margin_time_s: Option<f64>,
+    pub pore_critical_depth_m: Option<f64>,
+    pub pore_critical_tvd_m: Option<f64>,
+    /// Largest of annulus pressure - (fracture pressure - trip margin) (positive: above the
+    /// edge), Pa; when, and where.
+    pub max_fracture_excess_pa: Option<f64>,
+    pub max_fracture_excess_time_s: Option<f64>,
+    pub fracture_critical_depth_m: Option<f64>,
+    pub fracture_critical_tvd_m: Option<f64>,
+    /// Pipe speed of the steady model whose section drops spread the bit's pressure change
+    /// along the annulus (the commanded block speed, up positive); null with a prescribed
+    /// hook force (the gel-breaking drops' share).
+    pub window_share_speed_m_s: Option<f64>,
     pub final_x_m: f64,
     pub final_y_m: f64,
     /// Work done by the hook on the platform.
@@ -165,6 +190,16 @@ impl Summary {
             peak_tension_top_n: f64::NEG_INFINITY,
             peak_tension_bottom_n: f64::NEG_INFINITY,
             min_tension_bottom_n: f64::INFINITY,
+            window_verdict: None,
+            min_pore_margin_pa: None,
+            min_pore_margin_time_s: None,
+            pore_critical_depth_m: None,
+            pore_critical_tvd_m: None,
+            max_fracture_excess_pa: None,
+            max_fracture_excess_time_s: None,
+            fracture_critical_depth_m: None,
+            fracture_critical_tvd_m: None,
+            window_share_speed_m_s: None,
             final_x_m: 0.0,
             final_y_m: 0.0,
             energy_input_j: 0.0,
@@ -176,6 +211,47 @@ impl Summary {
             steps_rejected: 0,
         }
     }
+
+    /// Set the window's fields from a run's tracker.
+    pub fn set_window(&mut self, w: &WindowTracker) {
+        self.window_verdict = Some(Verdict::of(&w.margins()));
+        let pore = w.least_pore;
+        self.min_pore_margin_pa = pore.map(|c| c.critical.margin_pa);
+        self.min_pore_margin_time_s = pore.map(|c| c.t_s);
+        self.pore_critical_depth_m = pore.map(|c| c.critical.depth_m);
+        self.pore_critical_tvd_m = pore.map(|c| c.critical.tvd_m);
+        let frac = w.least_fracture;
+        self.max_fracture_excess_pa = frac.map(|c| -c.critical.margin_pa);
+        self.max_fracture_excess_time_s = frac.map(|c| c.t_s);
+        self.fracture_critical_depth_m = frac.map(|c| c.critical.depth_m);
+        self.fracture_critical_tvd_m = frac.map(|c| c.critical.tvd_m);
+        self.window_share_speed_m_s = w.share_speed_m_s;
+    }
+}
+
+/// The window tracker of a single pull of `system`: the window over its exposed open hole,
+/// the bit at `well.bit_depth` at zero displacement, the mud level at the surface, and the
+/// bit's pressure change spread along the annulus by the steady model's cumulative
+/// section drops at the hoist's commanded block speed (`hoist.speed`; built once, as a
+/// trip's stand at its cruise speed: [`crate::formation`]'s rigid-column
+/// approximation). A prescribed hook force commands no speed: its largest pressure change
+/// is the gel's breaking as the string starts, and the share is that of the gel-breaking
+/// drops 4 tau_g L / (D_h - D_p) ([`PressureShare::of_gel_breaking`]).
+pub fn window_tracker(system: DrillingSystem<'_>) -> WindowTracker {
+    let well = system.well;
+    let bit = well.bit_depth_m;
+    let speed = match system.hoist {
+        HoistInput::BlockSpeed { speed_m_s, .. } => Some(*speed_m_s),
+        HoistInput::Force { .. } => None,
+    };
+    let share = match speed {
+        Some(v) => {
+            PressureShare::of_sections(bit, &model_at(system.wellbore(), bit).sections_report(v))
+        }
+        None => PressureShare::of_gel_breaking(bit, &annular_sections(well, system.string)),
+    };
+    let gradient = system.mud.density_kg_m3 * GRAVITY_M_S2 * well.inclination_rad.cos();
+    WindowTracker::new(FormationWindow::of(well), share, bit, gradient, speed)
 }
 
 /// A run's result.
@@ -202,7 +278,13 @@ pub fn simulate(
     progress: &mut dyn FnMut(f64),
 ) -> Result<Simulation, SimulationError> {
     let model = TwoMass::new(system);
-    simulate_model(&model, solver, RunOptions::default(), progress)
+    run_model(
+        &model,
+        solver,
+        RunOptions::default(),
+        Some(window_tracker(system)),
+        progress,
+    )
 }
 
 /// Run a model from the given options: one [`TwoMassSimulator`] advanced to the duration
@@ -213,10 +295,22 @@ pub fn simulate_model(
     options: RunOptions,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Simulation, SimulationError> {
+    run_model(model, settings, options, None, progress)
+}
+
+/// [`simulate_model`], with the window tracked at every instant when `window` is given.
+fn run_model(
+    model: &TwoMass,
+    settings: &SolverSettings,
+    options: RunOptions,
+    window: Option<WindowTracker>,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Simulation, SimulationError> {
     let mut sim = TwoMassSimulator::new(model.clone(), settings, options)?;
     let t_end = settings.duration_s;
     let n_out = (t_end / settings.output_interval_s * (1.0 + 1e-12)).floor() as usize;
     let mut rec = StandardTwoMassRecorder::new(n_out + 1);
+    rec.extremes.window = window;
     const CHUNKS: usize = 100;
     for k in 1..=CHUNKS {
         let until = if k == CHUNKS {

@@ -12,6 +12,7 @@
 //! both.
 
 use super::{Instant, Simulator};
+use crate::formation::WindowTracker;
 use crate::simulation::{Summary, Trace};
 
 /// Receives every instant a simulator `S` resolves, once each: in time order, except that
@@ -94,6 +95,9 @@ pub struct Extremes {
     pub peak_tension_top: Extreme,
     pub peak_tension_bottom: Extreme,
     pub min_tension_bottom: Extreme,
+    /// The annulus pressure against the pore/fracture window over the exposed open hole,
+    /// when the run checks it: its least margins at every instant taken.
+    pub window: Option<WindowTracker>,
 }
 
 impl Default for Extremes {
@@ -117,6 +121,7 @@ impl Default for Extremes {
             peak_tension_top: hi,
             peak_tension_bottom: hi,
             min_tension_bottom: lo,
+            window: None,
         }
     }
 }
@@ -149,6 +154,9 @@ impl Extremes {
         self.peak_tension_top.max(i.tension_top_n, t);
         self.peak_tension_bottom.max(i.tension_bottom_n, t);
         self.min_tension_bottom.min(i.tension_bottom_n, t);
+        if let Some(w) = &mut self.window {
+            w.update(t, i.y_m, p);
+        }
     }
 
     /// The extremes so far, each oriented so that larger is more extreme, in the order of
@@ -223,6 +231,7 @@ impl Extremes {
             peak_tension_top: e(s.peak_tension_top_n),
             peak_tension_bottom: e(s.peak_tension_bottom_n),
             min_tension_bottom: e(s.min_tension_bottom_n),
+            window: None,
         }
     }
 
@@ -245,6 +254,9 @@ impl Extremes {
         s.peak_tension_top_n = self.peak_tension_top.value;
         s.peak_tension_bottom_n = self.peak_tension_bottom.value;
         s.min_tension_bottom_n = self.min_tension_bottom.value;
+        if let Some(w) = &self.window {
+            s.set_window(w);
+        }
     }
 }
 
@@ -338,6 +350,11 @@ impl StandardRecorder {
         let mut r = Self::new(1, rows_per_force_row, static_force_n);
         r.interval_s = Some(interval_s);
         r
+    }
+
+    /// Track the window over the exposed open hole at every instant.
+    pub fn track_window(&mut self, window: WindowTracker) {
+        self.record.extremes.window = Some(window);
     }
 
     pub fn record(&self) -> &RunRecord {

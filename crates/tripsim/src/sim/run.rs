@@ -84,6 +84,7 @@ pub fn distributed(
     let rows_per_force = ((n_out + 1) * ne).div_ceil(MAX_FORCE_VALUES).max(1);
     let mut rec =
         StandardRecorder::at_interval(dt_out, rows_per_force, &sim.model().element_static_force_n);
+    rec.track_window(crate::simulation::window_tracker(s));
     let t_end = n_out as f64 * dt_out;
     // The last row's time is an instant or lies before one: the run ends at the first
     // instant at or after it.
