@@ -8,12 +8,13 @@ use std::path::Path;
 use std::process::Output;
 
 const EXAMPLE: &str = include_str!("../../../examples/paper-4500m.toml");
-const FIGURES: [&str; 5] = [
+const FIGURES: [&str; 6] = [
     "displacement",
     "velocity",
     "acceleration",
     "tension",
     "pressure",
+    "window_margin",
 ];
 
 fn num(v: &Value, pointer: &str) -> f64 {

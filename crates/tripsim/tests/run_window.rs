@@ -257,3 +257,24 @@ fn default_case_margin_is_the_least_over_every_instant_and_depth() {
         assert_eq!(m.window_verdict, Some(Verdict::Inside), "{kind}");
     }
 }
+
+/// A prescribed hook force commands no speed: the bit's pressure change is spread with
+/// the gel-breaking drops' share, 4 tau_g L / dD per section. The force-ramp example has
+/// the paper's annulus: at the shoe, 1500 m above the bit, the share is
+/// 27 245.729 / 43 485.887 = 0.626542 (casing 3000 m / 0.110109 m of 3000 / 0.110109 +
+/// 1350 / 0.1016 + 150 / 0.0508 m, the hand calculation of the formation module's test).
+#[test]
+fn force_hoist_spreads_the_change_as_the_gel_breaks() {
+    let s = Scenario::from_toml_str(include_str!("../../../examples/force-ramp.toml")).unwrap();
+    let w = window_tracker(s.system());
+    assert_eq!(w.share_speed_m_s, None);
+    close(w.share.at(1500.0), 0.626_542, 1e-6, "share at the shoe");
+    let m = summary_of(&s);
+    assert_eq!(m.window_share_speed_m_s, None);
+    assert!(m.window_verdict.is_some());
+    // The pore margin lies between the open hole's least overbalance at rest less the
+    // whole swab and the shoe's overbalance at rest (the shoe TVD 2988.584 m: 2 160 537.8
+    // Pa, the least of the open hole).
+    let pore = m.min_pore_margin_pa.unwrap();
+    assert!(pore <= 2_160_537.8 && pore >= 2_160_537.8 - m.max_swab_pressure_pa - 0.5);
+}
