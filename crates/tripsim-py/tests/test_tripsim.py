@@ -90,6 +90,24 @@ def test_set_matches_cli_set(cli):
     assert s.check()["scenario"]["mud"]["density_kg_m3"] == pytest.approx(1318.0, abs=0.1)
 
 
+def test_window_verdict_flows_through_as_the_cli_writes_it(cli):
+    # The bit at 2900 m in the casing (shoe 3000 m): the least pore margin is the shoe's
+    # hydrostatic overbalance, (1260 - 9.9 ppg) x g x 3000 cos 5 deg = 2 160 537.8 Pa, less
+    # the run's largest swab.
+    s = tripsim.Scenario.default().set("well.bit_depth", "2900 m").set("solver.duration", "10 s")
+    cli("run", "--set", "well.bit_depth=2900 m", "--set", "solver.duration=10 s", "--out", "w")
+    doc = json.loads((cli.dir / "w/summary.json").read_text())
+    r = tripsim.run(s)
+    m = r.summary
+    assert m["window_verdict"] == doc["window_verdict"] == "inside"
+    assert m["min_pore_margin_pa"] == pytest.approx(
+        2_160_537.8 - m["max_swab_pressure_pa"], abs=0.5
+    )
+    assert m["pore_critical_depth_m"] == 3000.0
+    for key in ["min_pore_margin_pa", "max_fracture_excess_pa", "pore_critical_tvd_m"]:
+        assert m[key] == doc[file_key(key)], key
+
+
 def test_set_error_names_the_key_as_the_cli_does(cli):
     s = tripsim.Scenario.default()
     with pytest.raises(tripsim.ScenarioError) as e:

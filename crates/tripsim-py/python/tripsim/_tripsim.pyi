@@ -48,7 +48,14 @@ class Result:
     model: Literal["two-mass", "distributed"]
     summary: dict[str, Any]
     """Headline numbers, SI (``peak_hook_load_n`` N, ``max_swab_pressure_pa`` Pa,
-    ``peak_bha_acceleration_m_s2`` m/s2, ...); ``distributed`` for the finite-element string."""
+    ``peak_bha_acceleration_m_s2`` m/s2, ...); ``distributed`` for the finite-element string.
+    The window over the exposed open hole (casing shoe to hole depth), tracked at every
+    instant: ``window_verdict`` ("inside", "below_pore_plus_margin",
+    "above_fracture_minus_margin", "no_window"), ``min_pore_margin_pa`` with
+    ``min_pore_margin_time_s``, ``pore_critical_depth_m``, ``pore_critical_tvd_m``,
+    ``max_fracture_excess_pa`` with ``max_fracture_excess_time_s``,
+    ``fracture_critical_depth_m``, ``fracture_critical_tvd_m`` (None where the edge is not
+    given), and ``window_share_speed_m_s``."""
     trace: dict[str, npt.NDArray[Any]]
     """The columns of trace.csv (``t_s`` s, ``hook_load_N`` N, ...), float64 arrays; the
     flags ``top_stuck``, ``bha_stuck``, ``gel_broken`` bool arrays."""
