@@ -420,15 +420,15 @@ fn window_rows(s: &mut String, m: &Summary) {
         return;
     };
     let psi = |p: f64| from_si(p, "psi", Dimension::Pressure).unwrap_or(f64::NAN);
-    let at = |v: Option<f64>, t: Option<f64>, md: Option<f64>, tvd: Option<f64>| match (v, t, md, tvd)
-    {
-        (Some(v), Some(t), Some(md), Some(tvd)) => format!(
-            "{:.1} kPa ({:.1} psi) at {t:.3} s, {md:.1} m MD ({tvd:.1} m TVD)",
-            v / 1e3,
-            psi(v)
-        ),
-        _ => "not given".to_string(),
-    };
+    let at =
+        |v: Option<f64>, t: Option<f64>, md: Option<f64>, tvd: Option<f64>| match (v, t, md, tvd) {
+            (Some(v), Some(t), Some(md), Some(tvd)) => format!(
+                "{:.1} kPa ({:.1} psi) at {t:.3} s, {md:.1} m MD ({tvd:.1} m TVD)",
+                v / 1e3,
+                psi(v)
+            ),
+            _ => "not given".to_string(),
+        };
     row(
         s,
         "least pore margin (open hole)",

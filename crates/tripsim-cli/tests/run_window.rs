@@ -39,12 +39,18 @@ fn run_reports_the_window_over_the_open_hole() {
         let s = json(&std::fs::read_to_string(out.join("summary.json")).unwrap());
         let swab = num(&s, "max_swab_pressure_Pa");
         let margin = num(&s, "min_pore_margin_Pa");
-        assert!((margin - (2_160_537.8 - swab)).abs() < 0.5, "{kind}: {margin} {swab}");
+        assert!(
+            (margin - (2_160_537.8 - swab)).abs() < 0.5,
+            "{kind}: {margin} {swab}"
+        );
         assert_eq!(num(&s, "pore_critical_depth_m"), 3000.0);
         assert!((num(&s, "pore_critical_tvd_m") - 2988.584).abs() < 1e-3);
         let surge = num(&s, "max_surge_pressure_Pa");
         let excess = num(&s, "max_fracture_excess_Pa");
-        assert!((excess - (surge - 12_940_514.8)).abs() < 0.5, "{kind}: {excess}");
+        assert!(
+            (excess - (surge - 12_940_514.8)).abs() < 0.5,
+            "{kind}: {excess}"
+        );
         assert_eq!(num(&s, "fracture_critical_depth_m"), 3000.0);
         assert!(num(&s, "min_pore_margin_time_s") > 1.0);
         assert!(num(&s, "max_fracture_excess_time_s") >= 0.0);

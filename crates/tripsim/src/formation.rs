@@ -672,13 +672,14 @@ mod tests {
     #[test]
     fn gel_breaking_share_is_length_over_gap() {
         let inch = 0.0254;
-        let part = |top_m: f64, length_m: f64, od: f64, hole: f64| crate::geometry::AnnularSection {
-            top_m,
-            length_m,
-            pipe_od_m: od * inch,
-            hole_diameter_m: hole * inch,
-            pipe_id_m: 0.0925,
-        };
+        let part =
+            |top_m: f64, length_m: f64, od: f64, hole: f64| crate::geometry::AnnularSection {
+                top_m,
+                length_m,
+                pipe_od_m: od * inch,
+                hole_diameter_m: hole * inch,
+                pipe_id_m: 0.0925,
+            };
         let s = PressureShare::of_gel_breaking(
             4500.0,
             &[

@@ -9,8 +9,8 @@ use crate::sim::recorder::push_row;
 use crate::sim::two_mass::{StandardTwoMassRecorder, TwoMassSimulator};
 use crate::sim::{ContactForces, Extremes, Instant};
 use crate::system::DrillingSystem;
-use crate::two_mass::{Contact, State, TwoMass};
 use crate::trip_speeds::{model_at, Verdict};
+use crate::two_mass::{Contact, State, TwoMass};
 use crate::GRAVITY_M_S2;
 use serde::Serialize;
 

@@ -119,7 +119,10 @@ fracture = "15.5 ppg"
         );
         assert!(s.well.pore_pressure_emw_kg_m3.is_none());
         let m = summary_of(&s);
-        assert!(m.max_swab_pressure_pa > 935_700.1, "{kind}: the swab breaks it");
+        assert!(
+            m.max_swab_pressure_pa > 935_700.1,
+            "{kind}: the swab breaks it"
+        );
         close(
             m.min_pore_margin_pa.unwrap(),
             935_700.1 - m.max_swab_pressure_pa,
@@ -149,8 +152,11 @@ struct Instants(Vec<(f64, f64, f64)>);
 
 impl Instants {
     fn take(&mut self, i: &Instant) {
-        self.0
-            .push((i.t_s, i.y_m, i.friction_pressure_pa + i.inertial_pressure_pa));
+        self.0.push((
+            i.t_s,
+            i.y_m,
+            i.friction_pressure_pa + i.inertial_pressure_pa,
+        ));
     }
 }
 
@@ -208,7 +214,10 @@ fn default_case_margin_is_the_least_over_every_instant_and_depth() {
     for kind in ["two-mass", "distributed"] {
         let s = paper_with(
             PAPER,
-            &["solver.duration=\"10 s\"", &format!("model.kind=\"{kind}\"")],
+            &[
+                "solver.duration=\"10 s\"",
+                &format!("model.kind=\"{kind}\""),
+            ],
         );
         let m = summary_of(&s);
         let mut rec = Instants::default();
@@ -240,7 +249,10 @@ fn default_case_margin_is_the_least_over_every_instant_and_depth() {
         assert!(rec.0.len() > 100, "{kind}: {} instants", rec.0.len());
         let ((grid, t_grid, z_grid), slope) = brute_force(&s, &rec.0);
         let tracked = m.min_pore_margin_pa.unwrap();
-        assert!(tracked <= grid + 1e-6, "{kind}: {tracked} above the grid's {grid}");
+        assert!(
+            tracked <= grid + 1e-6,
+            "{kind}: {tracked} above the grid's {grid}"
+        );
         assert!(
             grid - tracked <= 0.25 * slope,
             "{kind}: {tracked} vs grid {grid} (slope {slope} Pa/m)"
