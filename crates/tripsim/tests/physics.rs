@@ -934,6 +934,8 @@ fn two_mass_recorder_sees_both_sides_of_every_switch() {
         standard: StandardTwoMassRecorder::new(6001),
         instants: Vec::new(),
     };
+    // The window over the open hole, tracked as `simulate` tracks it.
+    probe.standard.extremes.window = Some(tripsim::simulation::window_tracker(s.system()));
     sim.advance(s.solver.duration_s, &mut probe)
         .expect("advances");
     sim.finish_rows(&mut probe);
