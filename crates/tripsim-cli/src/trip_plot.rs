@@ -405,23 +405,27 @@ fn emw_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<'static
         .map(|k| top + (bottom - top) * k as f64 / n as f64)
         .filter(|&md| md > 0.0)
         .collect();
-    let edge = |pick: fn((Option<f64>, Option<f64>)) -> Option<f64>, shift: f64| {
+    // The lower (pore + margin) or upper (fracture - margin) edge as EMWs, shifted by
+    // `shift` (the margin put back for the pore and fracture pressures themselves).
+    let edge = |lower: bool, shift: f64| {
         depths
             .iter()
             .filter_map(|&md| {
-                pick(w.edges_at(md)).map(|pa| (md, pa / (GRAVITY_M_S2 * md * cos_i) + shift))
+                let (lo, hi) = w.edges_at(md);
+                let pa = if lower { lo } else { hi };
+                pa.map(|pa| (md, pa / (GRAVITY_M_S2 * md * cos_i) + shift))
             })
             .collect::<Vec<_>>()
     };
     if w.has_lower() {
         window.push(series(
-            edge(|e| e.0, -margin),
+            edge(true, -margin),
             "pore pressure (open hole)",
             RED,
             Style::Line,
         ));
         window.push(series(
-            edge(|e| e.0, 0.0),
+            edge(true, 0.0),
             "pore + trip margin (open hole)",
             RED,
             Style::Dashed,
@@ -429,13 +433,13 @@ fn emw_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<'static
     }
     if w.has_upper() {
         window.push(series(
-            edge(|e| e.1, margin),
+            edge(false, margin),
             "fracture pressure (open hole)",
             PURPLE,
             Style::Line,
         ));
         window.push(series(
-            edge(|e| e.1, 0.0),
+            edge(false, 0.0),
             "fracture - trip margin (open hole)",
             PURPLE,
             Style::Dashed,
