@@ -74,7 +74,12 @@ def test_advance_only_goes_forward(kind):
     for earlier in [10.0, -1.0]:
         with pytest.raises(ValueError, match="is before the time reached") as e:
             sim.advance(earlier)
-        assert f"until_s: {earlier:g} s is before the time reached, {reached:g} s" in str(e.value)
+        message = str(e.value)
+        assert f"until_s: {earlier:g} s is before the time reached, " in message, message
+        # The time reached as the library prints it (four significant digits): the
+        # distributed string's Courant step need not divide 20 s.
+        printed = float(message.split("the time reached, ")[1].split(" s")[0])
+        assert printed == pytest.approx(reached, rel=1e-3), message
         assert sim.time_s == reached
     # The time reached again is no change, and the run goes on from there.
     state = sim.state()
