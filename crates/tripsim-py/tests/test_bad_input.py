@@ -160,8 +160,10 @@ def test_a_call_while_another_thread_advances_is_a_runtime_error():
     sim = tripsim.Simulator(distributed("10 m"))
     errors = []
 
+    # Long enough to be still running after 0.2 s on a fast machine (about 2 s of work:
+    # 1000 s simulated at 10 m elements, about 2 ms of wall time per simulated second).
     def work():
-        sim.advance(120.0)
+        sim.advance(1000.0)
 
     t = threading.Thread(target=work)
     t.start()
@@ -175,7 +177,7 @@ def test_a_call_while_another_thread_advances_is_a_runtime_error():
     finally:
         t.join()
     assert not errors, errors
-    assert sim.time_s == pytest.approx(120.0, abs=0.01)
+    assert sim.time_s == pytest.approx(1000.0, abs=0.01)
 
 
 def test_runs_past_the_bounds_are_refused_as_the_cli_refuses_them(cli):
