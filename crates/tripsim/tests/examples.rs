@@ -9,6 +9,7 @@
 
 use tripsim::scenario::Scenario;
 use tripsim::trip::{run, TripRun};
+use tripsim::trip_speeds::{steady_swab, Verdict};
 
 const TRIP_OUT: &str = include_str!("../../../examples/trip-out-4500m.toml");
 const TRIP_IN: &str = include_str!("../../../examples/trip-in-4500m.toml");
@@ -17,10 +18,22 @@ const FAST: &str = include_str!("../../../examples/trip-out-fast.toml");
 const G: f64 = 9.80665;
 const PPG: f64 = 119.826427;
 
-fn trip(text: &str, sets: &[&str]) -> TripRun {
+fn scenario(text: &str, sets: &[&str]) -> Scenario {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    let s = Scenario::from_toml_str_with_overrides(text, &sets).unwrap_or_else(|e| panic!("{e}"));
-    run(&s, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"))
+    Scenario::from_toml_str_with_overrides(text, &sets).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn trip(text: &str, sets: &[&str]) -> TripRun {
+    run(&scenario(text, sets), &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The steady swab (the `swab` calculator, API RP 13D) of `text`'s string with the bit at
+/// `bit_m`, pulled at `speed_m_s`: its pressure reduction at the bit, Pa, and verdict.
+fn steady(text: &str, bit_m: f64, speed_m_s: f64) -> (f64, Verdict) {
+    let mut s = scenario(text, &[]);
+    s.well.bit_depth_m = bit_m;
+    let r = steady_swab(s.wellbore(), speed_m_s, 1.0).unwrap();
+    (-r.pressure_change_pa, r.window.verdict)
 }
 
 /// Stands below pore + margin, in order.
@@ -91,6 +104,20 @@ fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
     // the margin is at most the hand value and within one stand's level loss of it.
     assert!(w.value_pa <= hand + 1.0, "{} vs {hand}", w.value_pa);
     assert!(w.value_pa >= hand - 128_538.0, "{} vs {hand}", w.value_pa);
+    // The README's ratio of the dynamic swab to the steady swab at the stand's cruise
+    // speed, against the steady calculator (a second method): 1.7-1.8 at stands 1, 56 and
+    // 120 (2.43/1.42, 1.71/0.94, 0.70/0.41 MPa).
+    for k in [1usize, 56, 120] {
+        let st = &r.stands[k - 1];
+        let (steady_pa, _) = steady(TRIP_OUT, st.bit_start_m, st.cruise_speed_m_s);
+        let ratio = st.max_swab_pa / steady_pa;
+        eprintln!(
+            "stand {k}: dynamic {:.1} kPa, steady {:.1} kPa, ratio {ratio:.3}",
+            kpa(st.max_swab_pa),
+            kpa(steady_pa)
+        );
+        assert!((1.68..=1.85).contains(&ratio), "stand {k}: {ratio}");
+    }
     // The headline loads.
     let peak = r.summary.peak_hook_load;
     assert_eq!(peak.stand, 1);
@@ -150,6 +177,9 @@ fn fast_trip_example_fails_at_the_bit_and_passes_at_the_examples_speed() {
         "{} vs {hand}",
         w.value_pa
     );
+    // Stand 9, the first after the fill of stand 8, passes by 40 kPa.
+    let m9 = r.stands[8].min_pore_margin_pa.unwrap();
+    assert!((kpa(m9) - 40.2).abs() < 1.0, "{m9}");
     // Each failing stand fails at its bit.
     for st in r.stands.iter().filter(|s| s.below_pore_margin) {
         let z = st.pore_critical_depth_m.unwrap();
@@ -159,6 +189,15 @@ fn fast_trip_example_fails_at_the_bit_and_passes_at_the_examples_speed() {
             st.number
         );
     }
+    // The README's point: the steady swab at the stand's 1.2 m/s alone (1818 kPa on
+    // bottom) would pass, the dynamic peaks (3.0-3.8 MPa) do not.
+    let (steady_pa, verdict) = steady(FAST, 4500.0, 1.2);
+    assert!((kpa(steady_pa) - 1818.0).abs() < 1.0, "{steady_pa}");
+    assert_eq!(verdict, Verdict::Inside);
+    assert!(r
+        .stands
+        .iter()
+        .all(|s| s.max_swab_pa > 2.9e6 && s.max_swab_pa < 3.8e6));
     // The example's own speed passes.
     let slow = trip(FAST, &["trip.speed=\"0.7 m/s\""]);
     assert!(below(&slow).is_empty());
