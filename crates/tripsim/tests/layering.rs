@@ -57,6 +57,20 @@ fn names_the_scenario(code: &str) -> Option<&'static str> {
     None
 }
 
+/// A `tests.rs` that its parent module (`x.rs` or `x/mod.rs` beside it, for `x/tests.rs`)
+/// declares as `#[cfg(test)] mod tests;`: unit-test code as a whole, like the
+/// `#[cfg(test)]` part of a file.
+fn is_unit_test_file(path: &Path) -> bool {
+    if path.file_name().is_none_or(|n| n != "tests.rs") {
+        return false;
+    }
+    let dir = path.parent().expect("a folder");
+    let parents = [dir.with_extension("rs"), dir.join("mod.rs")];
+    parents
+        .iter()
+        .any(|p| std::fs::read_to_string(p).is_ok_and(|t| t.contains("#[cfg(test)]\nmod tests;")))
+}
+
 #[test]
 fn physics_modules_never_see_the_scenario() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
@@ -71,6 +85,9 @@ fn physics_modules_never_see_the_scenario() {
             .to_string_lossy()
             .replace('\\', "/");
         if ORCHESTRATION.iter().any(|o| rel.starts_with(o)) {
+            continue;
+        }
+        if is_unit_test_file(path) {
             continue;
         }
         let text = std::fs::read_to_string(path).expect("readable source");
@@ -97,4 +114,10 @@ fn the_check_finds_a_scenario_in_code_but_not_in_comments_or_tests() {
     assert_eq!(names_the_scenario(&code), None);
     let code = library_code("pub struct ScenarioLike; fn scenario_key() {}\n");
     assert_eq!(names_the_scenario(&code), None);
+    // A unit-test file counts as test code only when its parent declares it so.
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    assert!(is_unit_test_file(&src.join("swab/tests.rs")));
+    assert!(is_unit_test_file(&src.join("sim/tests.rs")));
+    assert!(!is_unit_test_file(&src.join("swab.rs")));
+    assert!(!is_unit_test_file(&src.join("geometry/tests.rs")));
 }
