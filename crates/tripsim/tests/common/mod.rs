@@ -1,6 +1,8 @@
 //! Fixtures shared by the integration test files.
 #![allow(dead_code)]
 
+pub mod trips;
+
 /// Buoyed weight of the default string from its inputs alone: 33 kg/m adjusted pipe over
 /// 4350 m and 150 m of 6 1/2 in x 2 13/16 in collars of 7850 kg/m3, in 1260 kg/m3 mud.
 pub fn default_buoyed_string_weight_n() -> f64 {
