@@ -10,7 +10,6 @@ use rustfft::num_complex::Complex64;
 use rustfft::FftPlanner;
 use tripsim::damping::{StructuralDamping, MECHANISMS};
 use tripsim::distributed::{MassModel, Mesh, StringMesh, TopBoundary};
-use tripsim::distributed_dynamics::DistributedSettings;
 use tripsim::geometry::ring_area;
 use tripsim::model::builder;
 use tripsim::rheology::{FlowModel, Rheology};
@@ -19,9 +18,8 @@ use tripsim::sim::{run, Instant, Recorder, Simulator, StandardRecorder};
 
 const PAPER: &str = include_str!("../../../examples/paper-4500m.toml");
 
-fn paper() -> Scenario {
-    Scenario::from_toml_str(PAPER).expect("the default scenario is valid")
-}
+mod common;
+use common::{lumped_settings as settings, paper, run_paper_distributed_with as run_paper_with};
 
 /// A plain uniform string of drill pipe (tool joints left out: mass rho A per length), no
 /// BHA, no casing (one annular section), vertical, no friction, no gel, a thin laminar mud,
@@ -581,14 +579,6 @@ fn velocity_step_front_stays_sharp_under_the_default_damping() {
     assert!((damped.arrival_s - continuum.arrival_s).abs() <= 0.5 * r.dt_s);
 }
 
-fn settings(mesh: Mesh) -> DistributedSettings {
-    DistributedSettings {
-        mesh,
-        mass_model: MassModel::Lumped,
-        time_step_s: None,
-    }
-}
-
 /// The default case (gel, wall and guide friction, swab, the line, general steel's loss
 /// factor) closes its energy balance to 1e-6 of the energy input, memory variables
 /// included; without any dissipation to round-off.
@@ -822,17 +812,6 @@ fn damped_front_is_the_continuum_front_of_the_material() {
 
 /// The paper's case with `sets` (as `--set key=value`) on 10 m elements, run to its end
 /// with the simulator's own step.
-fn run_paper_with(sets: &[&str]) -> Result<tripsim::distributed_dynamics::DistributedRun, String> {
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    let s = Scenario::from_toml_str_with_overrides(PAPER, &sets).expect("valid overrides");
-    run::distributed(
-        s.system(),
-        &s.solver,
-        &settings(Mesh::ElementLength(10.0)),
-        &mut |_| {},
-    )
-    .map_err(|e| e.to_string())
-}
 
 /// A stiff drilling line on a light travelling mass: 1e6 GPa under 1.6 t (k = n^2 E A / L
 /// = 100 x 1e15 Pa x 4.88e-4 m^2 / 460 m = 1.06e14 N/m on 1.6 t plus half a 10 m element,
@@ -1088,177 +1067,4 @@ fn the_pipe_sets_the_step_and_the_front_stays_sharp() {
     assert!(fr.rise_s <= 2.0 * dt, "{}", fr.rise_s);
     assert!(peak / expect - 1.0 < 0.02);
     assert!((fr.plateau_n / expect - 1.0).abs() < 0.001);
-}
-
-/// A fixed `model.time_step` above the stable step is refused when the scenario is
-/// validated, naming the key, the value and the stable step (2.054 ms on the paper case's
-/// 10 m elements: 10 m / sqrt(E A_U / m) with the unrelaxed stiffness); one below it is
-/// accepted.
-#[test]
-fn a_fixed_step_above_the_stable_step_is_refused_up_front() {
-    let with = |dt: &str| {
-        let sets = vec![
-            "model.kind=\"distributed\"".to_string(),
-            format!("model.time_step=\"{dt}\""),
-        ];
-        Scenario::from_toml_str_with_overrides(PAPER, &sets)
-    };
-    let e = with("1 s").unwrap_err();
-    eprintln!("{e}");
-    assert_eq!(e.key, "model.time_step");
-    assert!(e.reason.starts_with("1 s is above the stable step"), "{e}");
-    assert!(e.reason.contains("0.002054 s"), "{e}");
-    assert!(with("2 ms").is_ok());
-}
-
-/// The two-mass model with the bit on bottom refuses a ramp short enough for its mass
-/// coupling to push the BHA into the rock (it used to stop at 1.16 s with "the bit
-/// reached the bottom of the hole" for a 0.3 s ramp), naming the key, the value and the
-/// shortest ramp 2 v (M/6) / S; at that shortest ramp the two-mass run goes to its end (the
-/// bound is sufficient), and the distributed string takes the 0.3 s ramp.
-#[test]
-fn two_mass_on_bottom_refuses_a_ramp_its_coupling_cannot_take() {
-    let with = |sets: &[&str]| {
-        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        Scenario::from_toml_str_with_overrides(PAPER, &sets)
-    };
-    let e = with(&["hoist.ramp_up=\"0.3 s\""]).unwrap_err();
-    eprintln!("{e}");
-    assert_eq!(e.key, "hoist.ramp_up");
-    assert!(e.reason.starts_with("0.3 s at 0.7 m/s is too short"), "{e}");
-    assert!(e.reason.contains("model.kind = \"distributed\""), "{e}");
-    let e = with(&[
-        "hoist.speed=\"3 m/s\"",
-        "hoist.ramp_up=\"1 s\"",
-        "hoist.ramp_down=\"1 s\"",
-    ])
-    .unwrap_err();
-    assert_eq!(e.key, "hoist.ramp_up");
-    // The shortest ramp, by hand from the model's own coupling and contact.
-    let s = paper();
-    let two = s.two_mass();
-    let shortest = 2.0 * 0.7 * (two.pipe_mass_kg / 6.0) / two.bha_contact(false).static_limit_n;
-    eprintln!("shortest ramp at 0.7 m/s: {shortest:.3} s");
-    assert!(shortest > 0.3 && shortest < 4.0);
-    let at_limit = with(&[&format!("hoist.ramp_up=\"{:.4} s\"", shortest * 1.001)]).unwrap();
-    tripsim::simulation::simulate(at_limit.system(), &at_limit.solver, &mut |_| {})
-        .expect("the two-mass run at the shortest ramp goes to its end");
-    // Off bottom, or on the distributed string, the short ramp is accepted.
-    assert!(with(&["hoist.ramp_up=\"0.3 s\"", "well.bit_depth=\"4400 m\""]).is_ok());
-    let r = run_paper_with(&["model.kind=\"distributed\"", "hoist.ramp_up=\"0.3 s\""]);
-    assert!(r.is_ok(), "{r:?}");
-}
-
-/// The bit pressure with every node at rest after the pull (the default case on 10 m
-/// elements, 50 s): the holding forces are put on the dry contacts first and on the gel
-/// only beyond them, so what remains is the pressure the gel holds for the part of the
-/// string's residual force that friction cannot (-9.7 kPa here; it used to be -400 kPa,
-/// the holding force shared with the gel in proportion to the static limits). It is a
-/// function of the holding forces, so re-forming the gel at rest (as a trip does after a
-/// connection) leaves it unchanged at the next instant (it used to jump with the gel's
-/// share of the limit).
-#[test]
-fn bit_pressure_at_rest_is_only_what_the_gel_holds_beyond_friction() {
-    let s = paper();
-    let at_rest = || {
-        let (mut sim, _) =
-            run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01).unwrap();
-        sim.advance(50.0, &mut ()).unwrap();
-        assert!(sim.at_rest(), "the string is at rest at 50 s");
-        sim
-    };
-    let mut kept = at_rest();
-    let p0 = kept.last_instant().friction_pressure_pa;
-    let mut reformed = at_rest();
-    reformed.reform_gel();
-    // The next instant (later, a node whose broken gel's limit the relaxing residual
-    // force exceeds may slip where the re-formed gel holds it: a different state).
-    let next = 50.0 + 1.5 * kept.time_step_s();
-    kept.advance(next, &mut ()).unwrap();
-    reformed.advance(next, &mut ()).unwrap();
-    assert!(kept.at_rest() && reformed.at_rest());
-    let (p_kept, p_reformed) = (
-        kept.last_instant().friction_pressure_pa,
-        reformed.last_instant().friction_pressure_pa,
-    );
-    eprintln!(
-        "bit pressure at rest: {p0:.1} Pa at 50 s; at the next instant {p_kept:.1} Pa, \
-         {p_reformed:.1} Pa with the gel re-formed at 50 s"
-    );
-    assert!(p0 < 0.0 && p0 > -50e3, "{p0}");
-    assert_eq!(p_kept, p_reformed);
-}
-
-/// A node beyond the mud tables' speeds is a symptom: the error says what the motion
-/// shows. Neighbouring nodes in opposition (the mesh's highest mode, which an unstable
-/// step grows) blame the step; the whole string moving together (a string falling or
-/// pulled free) blames the model's range.
-#[test]
-fn a_speed_beyond_the_tables_names_its_cause() {
-    let s = paper();
-    let model = builder::build(s.system(), Mesh::ElementLength(10.0)).unwrap();
-    let dt = model.stable_time_step_s();
-    let n = model.node_count();
-    let stop = |v: Vec<f64>| {
-        let mut sim = Simulator::new(model.clone(), dt).unwrap();
-        sim.set_initial_state(&vec![0.0; n], &v);
-        sim.advance(0.1, &mut ()).unwrap_err().to_string()
-    };
-    // 120 m/s up with +-150 m/s in opposition on top, the bit moving up.
-    let zigzag = stop(
-        (0..n)
-            .map(|i| 120.0 + if (n - 1 - i) % 2 == 0 { 150.0 } else { -150.0 })
-            .collect(),
-    );
-    let body = stop(vec![150.0; n]);
-    eprintln!("{zigzag}\n{body}");
-    assert!(zigzag.contains("the time step is unstable"), "{zigzag}");
-    assert!(body.contains("it fell or was pulled free"), "{body}");
-}
-
-/// In a trip's connections (every node at rest, the string in the slips, the model rebuilt
-/// for the next stand and its gel re-formed) the bit pressure holds still: after the
-/// first second of each rest it stays within 20 kPa of its value then (it used to jump
-/// by 376 kPa, from -591 to -967 kPa, when the gel re-formed at t = 150 s). The trip-out
-/// example on the distributed string, its first three stands.
-#[test]
-fn trip_connections_hold_the_bit_pressure_still() {
-    let text = include_str!("../../../examples/trip-out-4500m.toml");
-    let sets: Vec<String> = ["model.kind=\"distributed\"", "trip.to=\"4416 m\""]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    let s = Scenario::from_toml_str_with_overrides(text, &sets).unwrap();
-    let r = tripsim::trip::run(&s, &mut |_, _| {}).unwrap();
-    let tr = &r.trace;
-    let mut rests = 0;
-    let mut k = 0;
-    while k < tr.len() {
-        let still = |j: usize| tr.top_speed_m_s[j] == 0.0 && tr.bit_speed_m_s[j] == 0.0;
-        if !still(k) {
-            k += 1;
-            continue;
-        }
-        let start = tr.t_s[k];
-        let mut end = k;
-        while end < tr.len() && still(end) {
-            end += 1;
-        }
-        let settled: Vec<usize> = (k..end).filter(|&j| tr.t_s[j] >= start + 1.0).collect();
-        if let Some(&first) = settled.first() {
-            let p0 = tr.pressure_change_pa[first];
-            let worst = settled
-                .iter()
-                .map(|&j| (tr.pressure_change_pa[j] - p0).abs())
-                .fold(0.0f64, f64::max);
-            eprintln!(
-                "rest {start:.1}-{:.1} s: bit pressure {p0:.0} Pa, moves by {worst:.0} Pa",
-                tr.t_s[end - 1]
-            );
-            assert!(worst < 20e3, "rest from {start} s: {worst} Pa");
-            rests += 1;
-        }
-        k = end;
-    }
-    assert!(rests >= 2, "{rests}");
 }

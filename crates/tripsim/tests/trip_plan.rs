@@ -270,4 +270,3 @@ fn workload_counts_the_rests_a_string_cannot_be_held_through() {
         assert!(ratio > low && ratio <= high, "ratio {ratio}");
     }
 }
-

@@ -38,3 +38,34 @@ pub fn inclined(inclination_deg: f64, mu_s: f64, mu_k: f64) -> tripsim::scenario
     };
     s
 }
+
+/// The default case's text.
+pub const PAPER: &str = include_str!("../../../../examples/paper-4500m.toml");
+
+/// The finite-element string's settings on `mesh`, lumped mass, the stable step.
+pub fn lumped_settings(
+    mesh: tripsim::distributed::Mesh,
+) -> tripsim::distributed_dynamics::DistributedSettings {
+    tripsim::distributed_dynamics::DistributedSettings {
+        mesh,
+        mass_model: tripsim::distributed::MassModel::Lumped,
+        time_step_s: None,
+    }
+}
+
+/// The default case with `sets` applied, run on the finite-element string at 10 m
+/// elements; the error as its message.
+pub fn run_paper_distributed_with(
+    sets: &[&str],
+) -> Result<tripsim::distributed_dynamics::DistributedRun, String> {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let s = tripsim::scenario::Scenario::from_toml_str_with_overrides(PAPER, &sets)
+        .expect("valid overrides");
+    tripsim::sim::run::distributed(
+        s.system(),
+        &s.solver,
+        &lumped_settings(tripsim::distributed::Mesh::ElementLength(10.0)),
+        &mut |_| {},
+    )
+    .map_err(|e| e.to_string())
+}

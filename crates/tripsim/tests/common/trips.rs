@@ -114,4 +114,3 @@ pub fn scenario(text: &str) -> Scenario {
 pub fn trip(s: &Scenario) -> TripRun {
     run(s, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"))
 }
-
