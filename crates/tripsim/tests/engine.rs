@@ -810,9 +810,6 @@ fn damped_front_is_the_continuum_front_of_the_material() {
     assert!(worst < 0.015);
 }
 
-/// The paper's case with `sets` (as `--set key=value`) on 10 m elements, run to its end
-/// with the simulator's own step.
-
 /// A stiff drilling line on a light travelling mass: 1e6 GPa under 1.6 t (k = n^2 E A / L
 /// = 100 x 1e15 Pa x 4.88e-4 m^2 / 460 m = 1.06e14 N/m on 1.6 t plus half a 10 m element,
 /// 1765 kg: sqrt(k/m) = 2.45e5 rad/s, so an explicit line would need a step below 8 us

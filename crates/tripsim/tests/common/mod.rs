@@ -53,8 +53,9 @@ pub fn lumped_settings(
     }
 }
 
-/// The default case with `sets` applied, run on the finite-element string at 10 m
-/// elements; the error as its message.
+/// The default case with `sets` applied (as `--set key=value`), run to its end on the
+/// finite-element string at 10 m elements with the simulator's own step; the error as its
+/// message.
 pub fn run_paper_distributed_with(
     sets: &[&str],
 ) -> Result<tripsim::distributed_dynamics::DistributedRun, String> {
