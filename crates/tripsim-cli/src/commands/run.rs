@@ -98,6 +98,7 @@ fn write_run(
             Run::TwoMass(sim) => write_run_into(dir, scenario, derived, sim)?,
             Run::Distributed(d) => write_distributed_run_into(dir, scenario, derived, d)?,
         }
+        crate::write::report::write_run_report(dir, &folder::label(out), scenario, run)?;
         if format == Format::Csv {
             return Ok(());
         }

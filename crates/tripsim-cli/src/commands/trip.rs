@@ -55,6 +55,7 @@ pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool)
             )?;
         }
         write_summary(&dir.join("summary.json"), &scenario, &run)?;
+        crate::write::report::write_trip_report(dir, &name, &scenario, &run)?;
         trip_figures::write_figures(dir, &scenario, &run)
     })?;
     out!("{}", table(&name, &run, elapsed));

@@ -74,6 +74,11 @@ impl Target {
         self.path.display()
     }
 
+    /// The folder's path.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
     /// Everything [`Target::new`] checks; run again just before the folder is replaced.
     fn check(&self) -> Result<()> {
         let out = &self.path;
@@ -447,6 +452,15 @@ impl Drop for Registered {
     fn drop(&mut self) {
         cleanup().retain(|t| *t != self.0);
     }
+}
+
+/// A name for what a folder holds: its last component (`out/paper-4500m` is
+/// `paper-4500m`).
+pub fn label(out: &Target) -> String {
+    out.path.file_name().map_or_else(
+        || out.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
 }
 
 /// What [`write_dir_atomically`] did to the folder that was there.

@@ -5,4 +5,5 @@ pub(crate) mod csv;
 pub(crate) mod folder;
 pub(crate) mod json;
 pub(crate) mod parquet;
+pub(crate) mod report;
 pub(crate) mod trip_files;
