@@ -60,6 +60,7 @@ pub fn listing(dir: &Path) -> Vec<String> {
 /// Every file a run writes.
 pub fn output_files() -> Vec<String> {
     let mut files = vec![
+        "report.html".to_string(),
         "summary.json".to_string(),
         "trace.csv".to_string(),
         "tripsim-manifest.txt".to_string(),
