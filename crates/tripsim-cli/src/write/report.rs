@@ -578,12 +578,12 @@ pub(crate) fn write_run_report(
             m.peak_top_speed_m_s,
             String::new(),
         ),
-        headline(
-            "static stretch of the string",
-            Dim::Length,
-            m.static_stretch_m,
-            String::new(),
-        ),
+        Headline {
+            label: "static stretch of the string".into(),
+            si: format!("{:.3} m", m.static_stretch_m),
+            field: format!("{:.2} ft", m.static_stretch_m / FOOT_M),
+            note: String::new(),
+        },
     ];
     // The BHA's speed beside the top's in one row.
     if let Some(h) = headlines
