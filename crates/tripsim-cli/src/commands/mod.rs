@@ -36,15 +36,15 @@ pub(crate) fn wrote(
     json: bool,
 ) -> Result<()> {
     let mut line = format!("wrote {}/ ({files})", out.display());
-    let report = crate::write::report::REPORT_FILE;
-    if out.path().join(report).is_file() {
-        line.push_str(&format!("\nopen {}/{report} in a browser", out.display()));
-    }
     if written == crate::write::folder::Written::Replaced {
         line.push_str(&format!(
             "\nreplaced the earlier tripsim output in {}/",
             out.display()
         ));
+    }
+    let report = crate::write::report::REPORT_FILE;
+    if out.path().join(report).is_file() {
+        line.push_str(&format!("\nopen {}/{report} in a browser", out.display()));
     }
     if json {
         use std::io::Write;
