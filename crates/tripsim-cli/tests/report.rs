@@ -233,8 +233,8 @@ fn failed_run_leaves_no_report_debris() {
     assert_eq!((listing(&out), read(&out.join("report.html"))), before);
 }
 
-/// The same run twice writes the same report, byte for byte (no clock, no path of the
-/// machine in it).
+/// The same run twice writes the same report, byte for byte (no clock, no output path in
+/// it), titled by the scenario.
 #[test]
 fn report_is_the_same_for_the_same_run() {
     let dir = tempfile::tempdir().unwrap();
@@ -242,10 +242,8 @@ fn report_is_the_same_for_the_same_run() {
     ok(dir.path(), &["run", "--out", "b"]);
     let a = read(&dir.path().join("a/report.html"));
     let b = read(&dir.path().join("b/report.html"));
-    assert_eq!(
-        a.replace("tripsim run: a", ""),
-        b.replace("tripsim run: b", "")
-    );
+    assert!(a == b, "the reports differ");
+    assert!(a.contains("<title>tripsim run: examples/paper-4500m.toml (built in)</title>"));
 }
 
 /// A scenario whose name holds markup: escaped in the page, and the data block cannot be

@@ -53,7 +53,7 @@ pub(crate) fn run(
     let elapsed = started.elapsed();
     match &run {
         tripsim::study::run::Run::TwoMass(sim) => {
-            let written = write_run(out, format, &scenario, &derived, &run)?;
+            let written = write_run(out, format, &scenario, &derived, &run, &name)?;
             out!(
                 "{}",
                 run_table::summary_table(&name, &sim.summary, elapsed, scenario.solver.duration_s)
@@ -61,7 +61,7 @@ pub(crate) fn run(
             super::wrote(out, &files, written, false)?;
         }
         tripsim::study::run::Run::Distributed(d) => {
-            let written = write_run(out, format, &scenario, &derived, &run)?;
+            let written = write_run(out, format, &scenario, &derived, &run, &name)?;
             out!(
                 "{}",
                 run_table::summary_table(
@@ -92,13 +92,14 @@ fn write_run(
     scenario: &Scenario,
     derived: &ModelReport,
     run: &Run,
+    name: &str,
 ) -> Result<folder::Written> {
     write_dir_atomically(out, |dir| {
         match run {
             Run::TwoMass(sim) => write_run_into(dir, scenario, derived, sim)?,
             Run::Distributed(d) => write_distributed_run_into(dir, scenario, derived, d)?,
         }
-        crate::write::report::write_run_report(dir, &folder::label(out), scenario, run)?;
+        crate::write::report::write_run_report(dir, name, scenario, run)?;
         if format == Format::Csv {
             return Ok(());
         }

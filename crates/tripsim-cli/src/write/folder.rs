@@ -454,15 +454,6 @@ impl Drop for Registered {
     }
 }
 
-/// A name for what a folder holds: its last component (`out/paper-4500m` is
-/// `paper-4500m`).
-pub fn label(out: &Target) -> String {
-    out.path.file_name().map_or_else(
-        || out.display().to_string(),
-        |n| n.to_string_lossy().into_owned(),
-    )
-}
-
 /// What [`write_dir_atomically`] did to the folder that was there.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Written {

@@ -484,10 +484,10 @@ fn decimation_note(kept: usize, rows: usize, buckets: usize, extra: &str) -> Str
     )
 }
 
-/// report.html of a run (`label` names it: the output folder).
+/// report.html of a run (`name`: the scenario).
 pub(crate) fn write_run_report(
     dir: &Path,
-    label: &str,
+    name: &str,
     scenario: &tripsim::scenario::Scenario,
     run: &tripsim::study::run::Run,
 ) -> Result<()> {
@@ -595,7 +595,7 @@ pub(crate) fn write_run_report(
     }
     let page = Page {
         kind: "run",
-        title: format!("tripsim run: {label}"),
+        title: format!("tripsim run: {name}"),
         subtitle: format!(
             "{:.1} s simulated; {} model; bit at {:.0} m MD, hole {:.0} m; trace rows {}",
             scenario.solver.duration_s,
