@@ -626,8 +626,8 @@ pub(crate) fn write_run_report(
     write_page(dir, &page)
 }
 
-/// The stands table's columns: the library's stands-table name, the header, decimals in
-/// SI (the field decimals are the unit's).
+/// The stands table's columns: the library's stands-table name and the header; the unit
+/// and its decimals follow from the column's SI unit ([`Dim::of_unit`]).
 const STAND_COLUMNS: [(&str, &str); 17] = [
     ("stand", "stand"),
     ("bit_start_m", "bit from"),
