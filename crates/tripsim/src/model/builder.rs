@@ -421,8 +421,8 @@ fn mud_forces(
     }
 }
 
-/// The transient mud model of the meshed string (`mud.transient`): cells as long as the
-/// longest element, the mud's sound speed taken as its own (K = rho c^2) with the walls'
+/// The transient mud model of the meshed string (`mud.transient`): cells of
+/// `mud.cell_length` (its own grid, whatever the elements), the mud's sound speed taken as its own (K = rho c^2) with the walls'
 /// compliance added, the bore closed at the top (topdrive made up), the mud's gel and gel
 /// law, the hole's inclination.
 fn transient_mud(
@@ -430,6 +430,7 @@ fn transient_mud(
     node_depth_m: &[f64],
     element_length_m: &[f64],
     sections: &[StringSection],
+    donor: Option<&crate::mud::transient::TransientMud>,
 ) -> Result<crate::mud::transient::TransientMud, DistributedError> {
     use crate::mud::transient::{
         Compressibility, HoleLayout, StringLayout, TransientMud, TransientSettings,
@@ -460,9 +461,9 @@ fn transient_mud(
     settings.compressibility = Compressibility::SoundSpeed(s.mud.sound_speed_m_s);
     settings.gel_strength_pa = s.mud.gel_strength_pa;
     settings.gel_ageing = s.mud.gel_ageing;
-    settings.cell_length_m = element_length_m.iter().cloned().fold(1.0, f64::max);
+    settings.cell_length_m = s.mud.transient_cell_length_m;
     settings.cos_inclination = s.well.inclination_rad.cos();
-    TransientMud::new(&layout, &hole, &settings)
+    TransientMud::new_sharing(&layout, &hole, &settings, donor)
         .map_err(|e| DistributedError::InvalidMesh(format!("mud.transient: {e}")))
 }
 
@@ -470,6 +471,17 @@ fn transient_mud(
 /// masses and sections, the weights along the hole and the static forces, the contacts,
 /// the mud tables and the hoist.
 pub fn build(s: DrillingSystem<'_>, mesh: Mesh) -> Result<StringModel, DistributedError> {
+    build_sharing(s, mesh, None)
+}
+
+/// [`build`], the transient mud model taking the friction tables of `donor` (the model of
+/// the string before a trip's stand change) when they fit
+/// ([`crate::mud::transient::TransientMud::new_sharing`]).
+pub fn build_sharing(
+    s: DrillingSystem<'_>,
+    mesh: Mesh,
+    donor: Option<&crate::mud::transient::TransientMud>,
+) -> Result<StringModel, DistributedError> {
     // The section and mesh checks of the finite-element mesh (same errors).
     StringMesh::new(s, mesh, MassModel::Lumped)?;
     let g = crate::GRAVITY_M_S2;
@@ -532,6 +544,7 @@ pub fn build(s: DrillingSystem<'_>, mesh: Mesh) -> Result<StringModel, Distribut
             &layout.node_depth_m,
             &layout.element_length_m,
             &sections,
+            donor,
         )?);
     }
 

@@ -257,7 +257,12 @@ impl StringModel {
             .fold(0.0f64, f64::max);
         let w = gershgorin.min(element).sqrt();
         let xi = 0.5 * w * self.kelvin_voigt_time_s;
-        2.0 / w * ((1.0 + xi * xi).sqrt() - xi)
+        let string = 2.0 / w * ((1.0 + xi * xi).sqrt() - xi);
+        // The transient mud's waves on their own cells (`mud.cell_length`) bound it too.
+        self.mud
+            .transient
+            .as_ref()
+            .map_or(string, |t| string.min(t.max_step_s()))
     }
 }
 

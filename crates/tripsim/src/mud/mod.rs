@@ -41,9 +41,13 @@ pub struct Mud {
     pub sound_speed_m_s: f64,
     /// The explicit string's mud is the transient model ([`transient`]: compressible
     /// flow along the annulus and bore, coupled both ways) instead of the steady tables
-    /// and the rigid column's inertia (`mud.transient`, default false).
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    /// and the rigid column's inertia (`mud.transient`, default true; the two-mass model
+    /// keeps its steady closed forms whatever the key).
     pub transient: bool,
+    /// Longest cell of the transient model's annulus and bore (`mud.cell_length`, default
+    /// [`transient::DEFAULT_CELL_LENGTH_M`]), m: its own grid, not tied to the string's
+    /// elements, so that the coarse string (hundreds of metres per element) runs it too.
+    pub transient_cell_length_m: f64,
 }
 
 impl Mud {

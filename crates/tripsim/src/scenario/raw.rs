@@ -305,8 +305,10 @@ pub struct RawMud {
     pub flow_model: Option<String>,
     /// Speed of sound in the mud (bounds the inertial surge pressure).
     pub sound_speed: Option<Quantity>,
-    /// The transient mud model on the explicit string (default false).
+    /// The transient mud model on the explicit string (default true).
     pub transient: Option<bool>,
+    /// Longest cell of the transient mud model (default 10 m).
+    pub cell_length: Option<Quantity>,
 }
 
 #[derive(Clone, Debug, Deserialize)]

@@ -68,6 +68,7 @@
 //! the two nodes around it in proportion to its position. The hydrostatic part is left out:
 //! the string's model already has its buoyed weight.
 
+mod carry;
 pub mod grid;
 mod step;
 pub mod wall_shear;
@@ -81,7 +82,13 @@ use crate::mud::rheology::{FlowModel, Rheology};
 use crate::well::geometry::{circle_area, PipeEnd};
 use grid::{Cells, Shoulder};
 use std::f64::consts::PI;
+use std::sync::Arc;
 use wall_shear::{AnnulusFriction, FrictionLaw, PipeTable};
+
+/// Default longest cell of the transient model (`mud.cell_length`), m: ten metres, the
+/// distributed string's default element, resolves the annulus's waves up to
+/// c_e/(4 dz) ~ 30 Hz, far above the string's first axial modes.
+pub const DEFAULT_CELL_LENGTH_M: f64 = 10.0;
 
 /// Speed below which the mud at a face and the pipe there count as at rest, and the gel
 /// re-forms, m/s.
@@ -234,12 +241,17 @@ struct Bore {
 pub struct TransientMud {
     settings: TransientSettings,
     hole: HoleLayout,
-    law: FrictionLaw,
+    /// The friction tables, shared by the models of one trip ([`TransientMud::new_sharing`]).
+    law: Arc<FrictionLaw>,
+    /// The annular gaps the tables were built for, m.
+    law_gaps: Vec<f64>,
     k_mud: f64,
     rest_depth: Vec<f64>,
     depth: Vec<f64>,
     velocity: Vec<f64>,
     od: Vec<f64>,
+    /// Each element's bore diameter, m.
+    id: Vec<f64>,
     od_kind: Vec<usize>,
     outer: Vec<Shoulder>,
     inner: Vec<Shoulder>,
@@ -263,6 +275,20 @@ pub struct TransientMud {
     surface_inflow_m3: f64,
     friction_work_j: f64,
     time_s: f64,
+    /// Mud that left with the bore of a racked stand (positive) or came with a stand made
+    /// up ([`TransientMud::take_over`]), m3 at the reference density.
+    bore_carried_out_m3: f64,
+}
+
+/// What a stand change did to the mud ([`TransientMud::take_over`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StandChange {
+    /// Mud in the paths before and after, m3 at the reference density.
+    pub before_m3: f64,
+    pub after_m3: f64,
+    /// Mud that left with the bore of the stand racked (positive) or came in the bore of
+    /// the stand made up (negative), m3 at the reference density.
+    pub bore_out_m3: f64,
 }
 
 fn positive(name: &'static str, x: f64) -> Result<(), TransientError> {
@@ -393,6 +419,19 @@ impl TransientMud {
         hole: &HoleLayout,
         settings: &TransientSettings,
     ) -> Result<Self, TransientError> {
+        Self::new_sharing(string, hole, settings, None)
+    }
+
+    /// [`Self::new`], taking the friction tables of `donor` when they were built for the
+    /// same mud (rheology, density, friction model, speed range) and cover every annular
+    /// gap of this string in this hole (a trip: the same string less or more a stand of
+    /// pipe, in the same hole); otherwise they are built (0.6-0.8 s for a yield-stress mud).
+    pub fn new_sharing(
+        string: &StringLayout,
+        hole: &HoleLayout,
+        settings: &TransientSettings,
+        donor: Option<&TransientMud>,
+    ) -> Result<Self, TransientError> {
         check(string, hole, settings)?;
         let s = settings;
         let rho = s.density_kg_m3;
@@ -411,13 +450,27 @@ impl TransientMud {
             }
             gap_list.extend(ods.iter().map(|&od| gap(hk, od)));
         }
-        let law = FrictionLaw::new(
-            &s.rheology,
-            rho,
-            s.flow_model,
-            &gap_list,
-            s.max_flow_speed_m_s,
-        );
+        let shared = donor.filter(|d| {
+            let t = &d.settings;
+            t.rheology == s.rheology
+                && t.density_kg_m3 == rho
+                && t.flow_model == s.flow_model
+                && t.max_flow_speed_m_s == s.max_flow_speed_m_s
+                && gap_list.iter().all(|g| d.law_gaps.contains(g))
+        });
+        let (law, law_gaps) = match shared {
+            Some(d) => (Arc::clone(&d.law), d.law_gaps.clone()),
+            None => (
+                Arc::new(FrictionLaw::new(
+                    &s.rheology,
+                    rho,
+                    s.flow_model,
+                    &gap_list,
+                    s.max_flow_speed_m_s,
+                )),
+                gap_list.clone(),
+            ),
+        };
         let gaps: Vec<AnnulusFriction> = (0..2)
             .flat_map(|hk| ods.iter().map(move |&od| (hk, od)))
             .map(|(hk, od)| law.annulus(gap(hk, od)))
@@ -484,13 +537,20 @@ impl TransientMud {
             settings: s.clone(),
             hole: *hole,
             law,
+            law_gaps,
             k_mud,
             rest_depth: depth0.clone(),
             depth: depth0.clone(),
             velocity: vec![0.0; ne + 1],
             od: string.element_od_m.clone(),
+            id: string.element_id_m.clone(),
             od_kind,
-            outer: grid::outer_shoulders(string, s.end == PipeEnd::Open),
+            outer: grid::outer_shoulders(string, s.end == PipeEnd::Open)
+                .into_iter()
+                // A string whose top is at (or above) the surface goes on up to the rig:
+                // its top is no shoulder in the hole.
+                .filter(|sh| sh.node != 0 || depth0[0] > 0.0)
+                .collect(),
             inner: if s.end == PipeEnd::Open {
                 grid::inner_shoulders(string, s.bore_top == BoreTop::Closed)
             } else {
@@ -513,13 +573,19 @@ impl TransientMud {
             surface_inflow_m3: 0.0,
             friction_work_j: 0.0,
             time_s: 0.0,
+            bore_carried_out_m3: 0.0,
         };
         model.locate_faces();
         if s.end == PipeEnd::Open {
             model.bore = Some(model.build_bore(string, face)?);
         }
-        model.max_step_s = model.stable_step(string);
+        model.max_step_s = model.stable_step();
         Ok(model)
+    }
+
+    /// Whether this model and `other` share their friction tables.
+    pub fn shares_tables_with(&self, other: &TransientMud) -> bool {
+        Arc::ptr_eq(&self.law, &other.law)
     }
 
     fn build_bore(&self, string: &StringLayout, face: Face) -> Result<Bore, TransientError> {
@@ -608,13 +674,9 @@ impl TransientMud {
     }
 
     /// The Gershgorin bound of the module documentation, s.
-    fn stable_step(&self, string: &StringLayout) -> f64 {
+    fn stable_step(&self) -> f64 {
         let rho = self.settings.density_kg_m3;
-        let max_closed = string
-            .element_od_m
-            .iter()
-            .map(|&d| circle_area(d))
-            .fold(0.0, f64::max);
+        let max_closed = self.od.iter().map(|&d| circle_area(d)).fold(0.0, f64::max);
         let cells = &self.cells;
         let least_area = |i: usize| {
             let (z0, z1) = (i as f64 * cells.dz, (i + 1) as f64 * cells.dz);

@@ -284,7 +284,7 @@ impl TransientMud {
         Ok(())
     }
 
-    fn forces(&self, force_up: &mut [f64]) {
+    pub(super) fn forces(&self, force_up: &mut [f64]) {
         force_up.fill(0.0);
         for sh in &self.outer {
             let z = self.depth[sh.node];

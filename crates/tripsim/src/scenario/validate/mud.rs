@@ -93,6 +93,7 @@ fn validate_mud(m: &RawMud, density: f64) -> Result<Mud, ScenarioError> {
         "sound speed",
     )?;
     let gel_ageing = validate_gel_ageing(m)?;
+    let transient_cell_length_m = validate_cell_length(m)?;
     // Without a gel strength the mud at the start has rested long: the last API reading
     // (the law's value after a long rest), or no gel.
     let rested_gel_pa = gel_ageing.map_or(0.0, |(_, last)| last);
@@ -114,8 +115,33 @@ fn validate_mud(m: &RawMud, density: f64) -> Result<Mud, ScenarioError> {
         clinging,
         flow_model,
         sound_speed_m_s,
-        transient: m.transient.unwrap_or(false),
+        transient: m.transient.unwrap_or(true),
+        transient_cell_length_m,
     })
+}
+
+/// `mud.cell_length`: the transient model's longest cell, positive, from a centimetre to
+/// a kilometre (a shorter cell would need a step far below the string's; a longer one
+/// leaves no wave along the annulus).
+fn validate_cell_length(m: &RawMud) -> Result<f64, ScenarioError> {
+    let key = "mud.cell_length";
+    let given = opt_si(
+        key,
+        &m.cell_length,
+        Dimension::Length,
+        crate::mud::transient::DEFAULT_CELL_LENGTH_M,
+    )?;
+    let dz = positive(key, given.clone(), "cell length")?;
+    if !(0.01..=1000.0).contains(&dz) {
+        return Err(ScenarioError::new(
+            key,
+            format!(
+                "the transient model's cell length must lie within 0.01-1000 m, got {}",
+                given.shown()
+            ),
+        ));
+    }
+    Ok(dz)
 }
 
 /// The gel's build-up with rest time from the API gels `mud.gel_10s`, `mud.gel_10min`

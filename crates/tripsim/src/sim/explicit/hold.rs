@@ -2,6 +2,7 @@
 //! a rest stepped over in one go, the gel re-formed after it, and a state carried over
 //! from the model of the previous string.
 
+use crate::mud::transient::{BoreTop, StandChange, TransientError};
 use crate::sim::explicit::Simulator;
 use crate::string::damping::MECHANISMS;
 
@@ -28,6 +29,13 @@ impl Simulator {
     /// kinetic energy was) and then stays at rest whatever the load; released, its own
     /// contact limits apply again.
     pub fn set_hold(&mut self, i: usize, held: bool) {
+        if i == 0 {
+            // The slips hold the top: the bore is open to the rig floor; the topdrive or
+            // elevator holds it made up: closed.
+            if let Some(tm) = self.transient.as_mut() {
+                tm.set_bore_top(if held { BoreTop::Open } else { BoreTop::Closed });
+            }
+        }
         if held {
             let nc = &mut self.node;
             nc.lim_s[i] = HOLD_LIMIT_N;
@@ -67,9 +75,10 @@ impl Simulator {
         self.r[i]
     }
 
-    /// Every node at rest (velocity exactly zero: stuck or held).
+    /// Every node at rest (velocity exactly zero: stuck or held), and the transient mud
+    /// quiet ([`crate::mud::transient::TransientMud::quiet`]).
     pub fn at_rest(&self) -> bool {
-        self.v.iter().all(|&v| v == 0.0)
+        self.v.iter().all(|&v| v == 0.0) && self.transient.as_ref().is_none_or(|t| t.quiet())
     }
 
     /// The gel at each node, broken or intact.
@@ -115,6 +124,9 @@ impl Simulator {
                     z[l] = delta + (z[l] - delta) * decay[l];
                 }
             }
+        }
+        if let Some(tm) = self.transient.as_mut() {
+            tm.rest_for(span);
         }
         let window = skipped.min(1 << 20);
         for _ in 0..window {
@@ -170,5 +182,36 @@ impl Simulator {
         }
         self.e_start = self.stored_energy_j();
         self.arms_start = self.arm_energy_j();
+    }
+
+    /// Take over the transient mud of `old` (the simulator of the string before a stand
+    /// change) after [`Self::carry_state`]: the mud's cells, flows, gel and rest times
+    /// with the string's nodes where the carried state puts them
+    /// ([`crate::mud::transient::TransientMud::take_over`]), and its forces on the nodes for the next step.
+    /// `None` when either has no transient mud.
+    ///
+    /// # Errors
+    ///
+    /// The two models' mud paths differ (another hole, grid, mud or end).
+    pub fn carry_mud(&mut self, old: &Simulator) -> Result<Option<StandChange>, TransientError> {
+        let top = if self.is_held(0) {
+            BoreTop::Open
+        } else {
+            BoreTop::Closed
+        };
+        let (Some(tm), Some(from)) = (self.transient.as_mut(), old.transient.as_deref()) else {
+            return Ok(None);
+        };
+        let depth: Vec<f64> = self
+            .model
+            .node_depth_m
+            .iter()
+            .zip(&self.u)
+            .map(|(z, u)| z - u)
+            .collect();
+        let change = tm.take_over(from, &depth, &self.v)?;
+        tm.set_bore_top(top);
+        tm.node_forces(&mut self.transient_force);
+        Ok(Some(change))
     }
 }

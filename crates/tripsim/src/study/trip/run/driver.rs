@@ -5,14 +5,14 @@ use super::model::{
     build, command_for_force, command_for_travel, dynamic_energy_j, line_drive, TripError,
     TripModel,
 };
-use super::results::TripEnergy;
+use super::results::{TripEnergy, TripMud};
 use crate::model::StringModel;
 use crate::mud::window::{FormationWindow, PressureShare};
 use crate::rig::hoisting::{block_efficiency, Hoist, SpeedProfile};
 use crate::scenario::trip::{Trip, TripDirection};
 use crate::scenario::Scenario;
 use crate::sim::explicit::hold::CarriedState;
-use crate::sim::explicit::Simulator;
+use crate::sim::explicit::{SimError, Simulator};
 use crate::study::trip::plan::{block_mass_kg, TripPlan};
 use crate::study::trip::record::TripRecorder;
 use crate::GRAVITY_M_S2;
@@ -54,6 +54,15 @@ pub(super) struct Driver<'a> {
     /// set, s.
     pub(super) level_m: f64,
     pub(super) slips_set_at: f64,
+    /// The transient mud across the stand changes (None without it).
+    pub(super) mud: Option<TripMud>,
+}
+
+/// The annulus cells' pressures of a transient mud model, Pa gauge.
+fn annulus_pressures(tm: &crate::mud::transient::TransientMud) -> Vec<f64> {
+    (0..tm.annulus_cells().count)
+        .map(|i| tm.annulus_cell_pressure_pa(i).0)
+        .collect()
 }
 
 impl Driver<'_> {
@@ -125,6 +134,35 @@ impl Driver<'_> {
             source,
         })?;
         sim.carry_state(state);
+        let old_pressures = self.sim.transient_mud().map(annulus_pressures);
+        let change = sim
+            .carry_mud(&self.sim)
+            .map_err(|source| TripError::Simulation {
+                stand: self.stand,
+                phase: "model change",
+                t_s: offset,
+                source: SimError::TransientMud {
+                    t_s: offset,
+                    source,
+                },
+            })?;
+        if let (Some(c), Some(old), Some(tm)) = (change, old_pressures, sim.transient_mud()) {
+            let jump = annulus_pressures(tm)
+                .iter()
+                .zip(&old)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            let m = self.mud.get_or_insert(TripMud {
+                reference_m3: c.before_m3,
+                ..TripMud::default()
+            });
+            m.changes += 1;
+            m.bore_out_m3 += c.bore_out_m3;
+            m.max_mass_error_m3 = m
+                .max_mass_error_m3
+                .max((c.after_m3 - (c.before_m3 - c.bore_out_m3)).abs());
+            m.max_pressure_jump_pa = m.max_pressure_jump_pa.max(jump);
+        }
         self.energy.transfer_j += dynamic_energy_j(&sim) - before;
         self.note_model(&sim);
         self.sim = sim;
@@ -287,7 +325,7 @@ impl<'a> Driver<'a> {
             ls,
         );
         rec.sheave_efficiency = s.rig.line.sheave_efficiency;
-        let model = build(s, tm.mesh, trip.from_m, s.mud.gel_strength_pa, 1)?;
+        let model = build(s, tm.mesh, trip.from_m, s.mud.gel_strength_pa, 1, None)?;
         let dt = tm.step_for(&model);
         let mut sim = Simulator::new(model, dt).map_err(|source| TripError::Simulation {
             stand: 1,
@@ -316,6 +354,7 @@ impl<'a> Driver<'a> {
             level_m: 0.0,
             slips_set_at: 0.0,
             trip,
+            mud: None,
         };
         d.rec.start_at_rest(d.trip.from_m, d.block_weight_n);
         let drive = line_drive(s, d.sim.model(), d.pickup_crown_m(), 0.0, d.block_weight_n);

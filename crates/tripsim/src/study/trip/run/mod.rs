@@ -58,8 +58,8 @@ pub use model::{
     steady_mud_drag_n, TripError, TripModel, COARSE_MESH, COARSE_TIME_STEP_S, COURANT_FRACTION,
 };
 pub use results::{
-    PlanSummary, StandResult, StandSearch, TripEnergy, TripRun, TripSummary, Violation, Worst,
-    WorstMargin,
+    PlanSummary, StandResult, StandSearch, TripEnergy, TripMud, TripRun, TripSummary, Violation,
+    Worst, WorstMargin,
 };
 pub use workload::{
     workload, TripWorkload, MEMORY_BYTES_PER_ROW, SECONDS_PER_NODE_STEP, SECONDS_PER_STEP,

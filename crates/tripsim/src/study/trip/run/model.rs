@@ -122,18 +122,27 @@ pub fn steady_mud_drag_n(s: &Scenario, bit_depth_m: f64, speed_m_s: f64) -> f64 
         .resisting_force_n(speed_m_s.abs())
 }
 
-/// The model of the string with the bit at `bit_depth_m` and the gel `gel_pa`.
+/// The model of the string with the bit at `bit_depth_m` and the gel `gel_pa`; its
+/// transient mud takes the friction tables of `donor` (the model before the stand change).
 pub(super) fn build(
     s: &Scenario,
     mesh: Mesh,
     bit_depth_m: f64,
     gel_pa: f64,
     stand: usize,
+    donor: Option<&crate::mud::transient::TransientMud>,
 ) -> Result<StringModel, TripError> {
     let mut sc = s.clone();
     sc.well.bit_depth_m = bit_depth_m;
     sc.mud.gel_strength_pa = gel_pa;
-    builder::build(sc.system(), mesh).map_err(|source| TripError::Model { stand, source })
+    // An open-ended string's trip keeps the steady mud: the bore of a stand above the
+    // rotary table (hoisted out, or made up running in) holds mud under suction past
+    // the vapour limit, or air, and the transient model has no free surface in the bore.
+    if sc.string.end == crate::well::geometry::PipeEnd::Open {
+        sc.mud.transient = false;
+    }
+    builder::build_sharing(sc.system(), mesh, donor)
+        .map_err(|source| TripError::Model { stand, source })
 }
 
 /// The drilling line with the block `crown_m` below the crown at top displacement `x_m`,

@@ -138,6 +138,22 @@ pub struct TripEnergy {
     pub transfer_j: f64,
 }
 
+/// The transient mud carried across a trip's stand changes
+/// ([`crate::mud::transient::TransientMud::take_over`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct TripMud {
+    /// Stand changes the mud was carried across.
+    pub changes: usize,
+    /// Mud in the paths before the first change, m3 at the reference density.
+    pub reference_m3: f64,
+    /// Largest |after - (before - bore out)| over the changes, m3: mass conservation.
+    pub max_mass_error_m3: f64,
+    /// Mud that left with the bores of racked stands (less what came in stands made up).
+    pub bore_out_m3: f64,
+    /// Largest change of an annulus cell's pressure across a change, Pa.
+    pub max_pressure_jump_pa: f64,
+}
+
 /// The stand that was worst by one measure.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Worst {
@@ -221,6 +237,9 @@ pub struct TripSummary {
     pub min_pore_margin: Option<WorstMargin>,
     pub max_fracture_excess: Option<WorstMargin>,
     pub energy: TripEnergy,
+    /// The transient mud across the stand changes (None without it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mud: Option<TripMud>,
     pub steps: u64,
     pub node_steps: f64,
     pub largest_time_step_s: f64,

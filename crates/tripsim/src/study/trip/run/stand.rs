@@ -156,7 +156,14 @@ impl Driver<'_> {
     ) -> Result<(), TripError> {
         let s = self.s;
         let joins = sp.hanging_stand_m;
-        let model = build(s, self.tm.mesh, sp.bit_end_m, gel_pa, k + 1)?;
+        let model = build(
+            s,
+            self.tm.mesh,
+            sp.bit_end_m,
+            gel_pa,
+            k + 1,
+            self.sim.transient_mud(),
+        )?;
         let state = carry(&self.sim, &model, -joins, true);
         let f = self.line_force();
         let w_before = self.sim.model().static_hook_load_n;
@@ -247,7 +254,14 @@ impl Driver<'_> {
         let crown_set = s.rig.line.crown_to_block_m - block_rise;
         let gel_next = self.gel_after(2.0 * take_up_s + sp.connection_s);
         let leaves = sp.hanging_stand_m;
-        let model = build(s, self.tm.mesh, sp.bit_end_m, gel_next, k + 2)?;
+        let model = build(
+            s,
+            self.tm.mesh,
+            sp.bit_end_m,
+            gel_next,
+            k + 2,
+            self.sim.transient_mud(),
+        )?;
         let state = carry(&self.sim, &model, leaves, false);
         let f = self.line_force();
         self.switch(model, &state)?;

@@ -109,6 +109,7 @@ pub(super) fn summarize(
             true,
         ),
         energy: d.energy,
+        mud: d.mud,
         steps: d.steps,
         node_steps: d.node_steps,
         largest_time_step_s: d.dt_range.1,

@@ -101,7 +101,7 @@ pub fn workload(s: &Scenario) -> Result<TripWorkload, TripError> {
     let p = plan(s)?;
     let tm = TripModel::of(s)?;
     let first = p.stands.first().map(|st| st.moving_string_m).unwrap_or(0.0);
-    let model = build(s, tm.mesh, first, s.mud.gel_strength_pa, 1)?;
+    let model = build(s, tm.mesh, first, s.mud.gel_strength_pa, 1, None)?;
     let dt = tm.step_for(&model);
     let nodes_per_m = model.node_count() as f64 / first;
     let held = comes_to_rest(s);
