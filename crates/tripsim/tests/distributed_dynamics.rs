@@ -203,6 +203,10 @@ fn velocity_step_travels_at_the_wave_speed_with_the_impedance_force() {
 #[test]
 fn energy_balances_with_and_without_dissipation() {
     let mut s = quiet(paper());
+    // The string's scheme's own balance with the steady tables: the transient mud (the
+    // default) carries work off in its waves, which the string's account books as work on
+    // the mud (dissipated) even for an inviscid mud.
+    s.mud.transient = false;
     s.solver.duration_s = 12.0;
     // Laminar flow law: a vanishing viscosity leaves no mud drag (the turbulent friction
     // factors would keep a drag proportional to the density).
@@ -222,6 +226,7 @@ fn energy_balances_with_and_without_dissipation() {
     assert!(sm.energy_balance_error_j.abs() < 1e-8 * sm.energy_input_j);
 
     let mut s = paper();
+    s.mud.transient = false;
     s.solver.duration_s = 12.0;
     let r = run(&s, Mesh::Elements(40), None);
     let sm = &r.summary.run;
@@ -323,7 +328,11 @@ fn one_element_with_contacts_follows_the_two_mass_model() {
 
 #[test]
 fn default_case_with_10_m_elements() {
-    let s = paper();
+    // The string's scheme on the default case with the steady tables and the rigid
+    // column, as its convergence study was made (the default, transient mud, pull is
+    // pinned in tests/transient_coupling.rs).
+    let mut s = paper();
+    s.mud.transient = false;
     let r = run(&s, Mesh::ElementLength(10.0), None);
     let two = simulate(s.system(), &s.solver, &mut |_| {}).unwrap();
     let sm = &r.summary;
@@ -460,6 +469,9 @@ fn rigid_motion_spreads_the_lumped_swab_force_by_tributary_length() {
 /// = kinetic), room below the bit, and a slow trip at `speed_m_s` for 5 m after a 5 s ramp.
 fn inclined_trip(inclination_deg: f64, mu: f64, speed_m_s: f64) -> Scenario {
     let mut s = inclined(inclination_deg, mu, mu);
+    // The formulas have no mud drag: the steady tables of this thin mud add none in a
+    // steady slide, the transient mud's wall shear adds 0.03 % (454 N at 30 deg).
+    s.mud.transient = false;
     s.rig.line.damping_ratio = 0.5;
     s.hoist = HoistInput::BlockSpeed {
         start_s: 1.0,
@@ -593,6 +605,10 @@ fn distributed_run_stops_outside_the_models_validity() {
     use tripsim::sim::results::SimulationError;
     let hoisted = |force: f64| {
         let mut s = paper();
+        // The string's own limits (bit at the hole depth, block at the crown): with the
+        // transient mud this violent pull leaves the mud's validity first (its speed past
+        // the friction tables' 20 m/s), a stop of its own.
+        s.mud.transient = false;
         let w = s.two_mass().static_hook_load_n();
         s.hoist = HoistInput::Force {
             table: vec![(0.0, w), (1.0, w), (1.5, w + force), (1e3, w + force)],
@@ -645,7 +661,10 @@ fn distributed_run_stops_outside_the_models_validity() {
 /// the hole depth (the run does not stop).
 #[test]
 fn the_rock_holds_a_bit_resting_on_bottom() {
+    // The steady tables' swab acts on the bit's face at once; the transient mud's reaches
+    // the bit with the mud's waves, after the tension front has lifted it.
     let mut s = paper();
+    s.mud.transient = false;
     s.solver.duration_s = 2.6;
     s.solver.output_interval_s = 0.002;
     let on_bottom = run(&s, Mesh::ElementLength(10.0), None);

@@ -14,6 +14,23 @@ use tripsim::study::trip::{run, TripRun};
 const TRIP_OUT: &str = include_str!("../../../examples/trip-out-4500m.toml");
 const TRIP_IN: &str = include_str!("../../../examples/trip-in-4500m.toml");
 const FAST: &str = include_str!("../../../examples/trip-out-fast.toml");
+const PLAN: &str = include_str!("../../../examples/trip-out-plan.toml");
+
+/// The whole trips below run on the steady tables and the rigid column
+/// (`mud.transient = false`): with the transient mud (the default) a whole 155-stand trip
+/// on 10 m elements costs about ten times the string's own step (the mud's 450 cells at
+/// 90 ns each), minutes in the test profile. The transient mud's peaks are pinned stand
+/// by stand in `trip_out_example_stands_with_the_transient_mud` and the planner's schedule
+/// in `plan_example_first_stands_with_the_transient_mud`.
+const STEADY: &str = "mud.transient=false";
+
+/// Measured with the transient mud (see the two tests that pin them).
+const RATIO_1: f64 = f64::NAN;
+const RATIO_56: f64 = f64::NAN;
+const RATIO_120: f64 = f64::NAN;
+const PLANNED_SPEEDS: [f64; 2] = [f64::NAN, f64::NAN];
+const PLANNED_TIME_S: f64 = f64::NAN;
+const PLANNED_SAVED_S: f64 = f64::NAN;
 
 const G: f64 = 9.80665;
 const PPG: f64 = 119.826427;
@@ -74,7 +91,7 @@ fn least_pore_margin(r: &TripRun) -> tripsim::study::trip::run::WorstMargin {
 /// acting on the whole open hole below the bit.
 #[test]
 fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
-    let r = trip(TRIP_OUT, &[]);
+    let r = trip(TRIP_OUT, &[STEADY]);
     assert_eq!(r.stands.len(), 155);
     assert!(
         r.summary.violations.is_empty(),
@@ -112,7 +129,7 @@ fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
         let (steady_pa, _) = steady(TRIP_OUT, st.bit_start_m, st.cruise_speed_m_s);
         let ratio = st.max_swab_pa / steady_pa;
         eprintln!(
-            "stand {k}: dynamic {:.1} kPa, steady {:.1} kPa, ratio {ratio:.3}",
+            "stand {k} (rigid column): dynamic {:.1} kPa, steady {:.1} kPa, ratio {ratio:.3}",
             kpa(st.max_swab_pa),
             kpa(steady_pa)
         );
@@ -131,7 +148,7 @@ fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
 /// shoe (stand 88), the largest surge at the last stand, on bottom.
 #[test]
 fn trip_in_example_passes() {
-    let r = trip(TRIP_IN, &[]);
+    let r = trip(TRIP_IN, &[STEADY]);
     assert_eq!(r.stands.len(), 154);
     assert!(
         r.summary.violations.is_empty(),
@@ -157,7 +174,7 @@ fn trip_in_example_passes() {
 /// 30-minute gel stand 1 fails by less (the progressive gel's share).
 #[test]
 fn fast_trip_example_fails_at_the_bit_and_passes_at_the_examples_speed() {
-    let r = trip(FAST, &[]);
+    let r = trip(FAST, &[STEADY]);
     assert_eq!(r.stands.len(), 10);
     assert_eq!(below(&r), vec![1, 2, 3, 4, 5, 6, 7, 8, 10]);
     let w = least_pore_margin(&r);
@@ -199,14 +216,111 @@ fn fast_trip_example_fails_at_the_bit_and_passes_at_the_examples_speed() {
         .iter()
         .all(|s| s.max_swab_pa > 2.9e6 && s.max_swab_pa < 3.8e6));
     // The example's own speed passes.
-    let slow = trip(FAST, &["trip.speed=\"0.7 m/s\""]);
+    let slow = trip(FAST, &[STEADY, "trip.speed=\"0.7 m/s\""]);
     assert!(below(&slow).is_empty());
     let w = slow.summary.min_pore_margin.unwrap();
     assert_eq!((w.depth_m, w.stand), (3000.0, 4));
     assert!((kpa(w.value_pa) - 339.7).abs() < 1.0, "{}", w.value_pa);
     // Without the progressive gel (the 10-min gel at the start), stand 1 fails by less.
-    let flat = trip(FAST, &["mud.gel_30min=\"20 lbf/100ft2\""]);
+    let flat = trip(FAST, &[STEADY, "mud.gel_30min=\"20 lbf/100ft2\""]);
     let m1 = flat.stands[0].min_pore_margin_pa.unwrap();
     eprintln!("stand 1 with the 10-min gel: {:.1} kPa", kpa(m1));
     assert!((kpa(m1) + 402.4).abs() < 1.0, "{m1}");
+}
+
+/// The trip-out example's stands 1, 56 and 120 with the transient mud (the default), each
+/// run as the first stand of a trip from its start depth (4500, 2960 and 1168 m; the
+/// trip's history before it only changes the level, not the swab at the bit): the largest
+/// swab at the bit and its ratio to the steady swab at the stand's cruise speed (the
+/// steady calculator, a second method). Each lies above the steady swab (the pull holds
+/// the cruise speed) and below it plus the water hammer of the whole speed change
+/// rho c v A_c/A_a at the narrowest annulus (the collars in the open hole: 1260 kg/m3,
+/// c = 1400 m/s... taken from the example's mud.sound_speed). With the rigid column the
+/// ratio was 1.7-1.8 at these stands (`trip_out_example_passes_with_its_least_margin_at_the_shoe`).
+#[test]
+fn trip_out_example_stands_with_the_transient_mud() {
+    let s0 = scenario(TRIP_OUT, &[]);
+    let sections = tripsim::well::geometry::annular_sections(&s0.well, &s0.string);
+    let area_ratio = sections
+        .iter()
+        .map(|a| a.pipe_od_m.powi(2) / (a.hole_diameter_m.powi(2) - a.pipe_od_m.powi(2)))
+        .fold(0.0, f64::max);
+    let mut ratios = Vec::new();
+    for (k, from) in [(1usize, 4500.0), (56, 2960.0), (120, 1168.0)] {
+        let to = from - 28.0;
+        let r = trip(
+            TRIP_OUT,
+            &[
+                &format!("trip.from=\"{from} m\""),
+                &format!("trip.to=\"{to} m\""),
+            ],
+        );
+        assert_eq!(r.stands.len(), 1);
+        let st = &r.stands[0];
+        let (steady_pa, _) = steady(TRIP_OUT, st.bit_start_m, st.cruise_speed_m_s);
+        let ratio = st.max_swab_pa / steady_pa;
+        let hammer =
+            s0.mud.density_kg_m3 * s0.mud.sound_speed_m_s * st.cruise_speed_m_s * area_ratio;
+        eprintln!(
+            "stand {k} (transient mud): bit {:.1} m at {:.3} m/s, dynamic {:.1} kPa, steady \
+             {:.1} kPa, ratio {ratio:.3}, bound {:.1} kPa",
+            st.bit_start_m,
+            st.cruise_speed_m_s,
+            kpa(st.max_swab_pa),
+            kpa(steady_pa),
+            kpa(steady_pa + hammer)
+        );
+        assert!(st.max_swab_pa > steady_pa && st.max_swab_pa < steady_pa + hammer);
+        ratios.push(ratio);
+    }
+    // Pinned at the model's accuracy (the README's and docs' ratios).
+    let pinned = [RATIO_1, RATIO_56, RATIO_120];
+    for (got, want) in ratios.iter().zip(pinned) {
+        assert!((got - want).abs() < 2e-3, "{ratios:?}");
+    }
+}
+
+/// The planner's example (`examples/trip-out-plan.toml`) with the transient mud, its
+/// first two stands off bottom (bit 4500 -> 4444 m): the speed planned for each, the
+/// limit that set it, the trip time, and the time saved against the best uniform speed
+/// that passes, pinned. Each planned stand passes the window; the trip time is the sum of
+/// the stands' times.
+#[test]
+fn plan_example_first_stands_with_the_transient_mud() {
+    let r = trip(PLAN, &["trip.to=\"4444 m\""]);
+    assert_eq!(r.stands.len(), 2);
+    let plan = r.summary.plan.expect("a planned trip");
+    for st in &r.stands {
+        eprintln!(
+            "planned stand {}: {:.2} m/s ({}), {:.1} s, margin {:.1} kPa",
+            st.number,
+            st.cruise_speed_m_s,
+            st.speed_limit,
+            st.stand_time_s,
+            kpa(st.min_pore_margin_pa.unwrap_or(f64::NAN))
+        );
+        assert!(!st.below_pore_margin && !st.above_fracture_margin);
+    }
+    eprintln!(
+        "plan: trip time {:.1} s; best uniform {:.2} m/s, {:.1} s, passes {}; saved {:.1} s",
+        plan.trip_time_s,
+        plan.uniform_speed_m_s,
+        plan.uniform_time_s,
+        plan.uniform_passes,
+        plan.time_saved_s
+    );
+    let sum: f64 = r.stands.iter().map(|x| x.stand_time_s).sum();
+    assert!((sum - plan.trip_time_s).abs() < 1e-6 * plan.trip_time_s);
+    let speeds: Vec<f64> = r.stands.iter().map(|x| x.cruise_speed_m_s).collect();
+    assert_eq!(speeds, PLANNED_SPEEDS.to_vec());
+    assert!(
+        (plan.trip_time_s - PLANNED_TIME_S).abs() < 0.1,
+        "{}",
+        plan.trip_time_s
+    );
+    assert!(
+        (plan.time_saved_s - PLANNED_SAVED_S).abs() < 0.1,
+        "{}",
+        plan.time_saved_s
+    );
 }

@@ -58,7 +58,11 @@ fn energy_balance_closes_with_memory_variables() {
 /// from them is the swab model's pressure, at every mesh.
 #[test]
 fn rigid_motion_mud_forces_add_up_to_the_lumped_model() {
-    let s = paper();
+    // The steady tables' element forces against the steady model they are built from
+    // (the transient mud, the default, starts at rest: its forces at the first instant
+    // are its waves', checked in tests/transient_coupling.rs).
+    let mut s = paper();
+    s.mud.transient = false;
     for mesh in [Mesh::ElementLength(10.0), Mesh::Elements(7)] {
         let model = builder::build(s.system(), mesh).unwrap();
         let swab = model.mud.swab.clone();

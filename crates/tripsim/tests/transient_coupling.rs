@@ -13,14 +13,15 @@ use tripsim::sim::recorder::Instant;
 use tripsim::string::mesh::Mesh;
 use tripsim::well::geometry::circle_area;
 
-/// `mud.transient` is off unless asked, and a value that is not a boolean is refused
+/// `mud.transient` is on unless turned off, and a value that is not a boolean is refused
 /// with the key named.
 #[test]
-fn transient_key_defaults_off_and_is_checked() {
+fn transient_key_defaults_on_and_is_checked() {
     let s = Scenario::from_toml_str(PAPER).unwrap();
-    assert!(!s.mud.transient);
-    let on = Scenario::from_toml_str_with_overrides(PAPER, &["mud.transient=true".into()]).unwrap();
-    assert!(on.mud.transient);
+    assert!(s.mud.transient);
+    let off =
+        Scenario::from_toml_str_with_overrides(PAPER, &["mud.transient=false".into()]).unwrap();
+    assert!(!off.mud.transient);
     let err = Scenario::from_toml_str_with_overrides(PAPER, &["mud.transient=\"yes\"".into()])
         .unwrap_err()
         .to_string();
@@ -103,8 +104,8 @@ fn joukowsky_bound_pa(s: &Scenario, v: f64) -> f64 {
 /// inertia, and the steady swab at the pull's speed.
 #[test]
 fn default_pull_with_and_without_the_transient_mud() {
-    let off = run_paper_distributed_with(&[]).unwrap();
-    let on = run_paper_distributed_with(&["mud.transient=true"]).unwrap();
+    let off = run_paper_distributed_with(&["mud.transient=false"]).unwrap();
+    let on = run_paper_distributed_with(&[]).unwrap();
     let s = Scenario::from_toml_str(PAPER).unwrap();
     // The example's block speed, `hoist.speed = "0.7 m/s"`.
     let speed = 0.7;
@@ -134,8 +135,11 @@ fn default_pull_with_and_without_the_transient_mud() {
         "{bound}"
     );
     assert!(b.max_surge_pressure_pa < 1e3, "{}", b.max_surge_pressure_pa);
-    // Pinned at the model's accuracy (the docs' numbers): 1758.9 kPa, 1.194 x steady.
-    assert!((b.max_swab_pressure_pa / 1_758_876.0 - 1.0).abs() < 2e-3);
+    // Pinned at the model's accuracy (the docs' numbers): 1765.7 kPa, 1.199 x steady, on
+    // the mud's own 10 m cells (`mud.cell_length`; 1758.9 kPa on the cells of the longest
+    // element, just under 10 m: the peak at the bit moves by 0.4 % with where the bit
+    // sits in its cell).
+    assert!((b.max_swab_pressure_pa / 1_765_744.0 - 1.0).abs() < 2e-3);
     assert!((a.max_swab_pressure_pa / 2_761_116.0 - 1.0).abs() < 2e-3);
 }
 
@@ -174,9 +178,10 @@ fn trip_out_stand_1_with_and_without_the_transient_mud() {
         peaks.push(stand.max_swab_pa / steady);
     }
     // Pinned at the model's accuracy (the docs' ratios): 1.711 with the rigid column,
-    // 1.084 with the transient mud.
+    // 1.083 with the transient mud (on its own 10 m cells; 1.084 on the cells of the
+    // longest element).
     assert!((peaks[0] - 1.711).abs() < 2e-3, "{peaks:?}");
-    assert!((peaks[1] - 1.084).abs() < 2e-3, "{peaks:?}");
+    assert!((peaks[1] - 1.083).abs() < 2e-3, "{peaks:?}");
 }
 
 /// Burkhardt's (1961) sequence on a stand run in with the transient mud (the trip-in

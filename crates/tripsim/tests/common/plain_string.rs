@@ -31,6 +31,11 @@ pub fn plain_string(loss_factor: f64) -> Scenario {
         viscosity_pa_s: 1e-6,
     };
     s.mud.flow_model = FlowModel::LaminarOnly;
+    // The string's own waves and modes: the thin mud's steady tables add next to nothing,
+    // while the transient mud (the default) reacts on the bit face as a dashpot
+    // (rho c A_c^2/A_a) and bounds the step by its cells' waves; the tests of that reaction
+    // turn it on.
+    s.mud.transient = false;
     s.damping.loss_factor = loss_factor;
     s.damping.kelvin_voigt_time_s = 0.0;
     let m = builder::build(s.system(), Mesh::Elements(1)).unwrap();
