@@ -24,13 +24,17 @@ const PLAN: &str = include_str!("../../../examples/trip-out-plan.toml");
 /// in `plan_example_first_stands_with_the_transient_mud`.
 const STEADY: &str = "mud.transient=false";
 
-/// Measured with the transient mud (see the two tests that pin them).
-const RATIO_1: f64 = f64::NAN;
-const RATIO_56: f64 = f64::NAN;
-const RATIO_120: f64 = f64::NAN;
-const PLANNED_SPEEDS: [f64; 2] = [f64::NAN, f64::NAN];
-const PLANNED_TIME_S: f64 = f64::NAN;
-const PLANNED_SAVED_S: f64 = f64::NAN;
+/// Measured with the transient mud (see the two tests that pin them): the dynamic over
+/// the steady swab at stands 1, 56 and 120 (1540.9/1422.6, 1112.4/942.9, 493.0/411.8 kPa;
+/// 1.7-1.8 with the rigid column).
+const RATIO_1: f64 = 1.083;
+const RATIO_56: f64 = 1.180;
+const RATIO_120: f64 = 1.197;
+/// The plan example's first two stands: each capped by the drawworks (stand 1 at
+/// 0.5428 m/s, as on the steady tables) and passing at its cap, 299.1 s in all, the best
+/// uniform speed (trip.max_speed) the same trip: no time saved.
+const PLANNED_TIME_S: f64 = 299.1;
+const PLANNED_SAVED_S: f64 = 0.0;
 
 const G: f64 = 9.80665;
 const PPG: f64 = 119.826427;
@@ -234,9 +238,9 @@ fn fast_trip_example_fails_at_the_bit_and_passes_at_the_examples_speed() {
 /// swab at the bit and its ratio to the steady swab at the stand's cruise speed (the
 /// steady calculator, a second method). Each lies above the steady swab (the pull holds
 /// the cruise speed) and below it plus the water hammer of the whole speed change
-/// rho c v A_c/A_a at the narrowest annulus (the collars in the open hole: 1260 kg/m3,
-/// c = 1400 m/s... taken from the example's mud.sound_speed). With the rigid column the
-/// ratio was 1.7-1.8 at these stands (`trip_out_example_passes_with_its_least_margin_at_the_shoe`).
+/// rho c v A_c/A_a at the largest A_c/A_a (the collars in the open hole; rho and c the
+/// example's mud.density and mud.sound_speed). With the rigid column the ratio was
+/// 1.7-1.8 at these stands (`trip_out_example_passes_with_its_least_margin_at_the_shoe`).
 #[test]
 fn trip_out_example_stands_with_the_transient_mud() {
     let s0 = scenario(TRIP_OUT, &[]);
@@ -283,8 +287,9 @@ fn trip_out_example_stands_with_the_transient_mud() {
 /// The planner's example (`examples/trip-out-plan.toml`) with the transient mud, its
 /// first two stands off bottom (bit 4500 -> 4444 m): the speed planned for each, the
 /// limit that set it, the trip time, and the time saved against the best uniform speed
-/// that passes, pinned. Each planned stand passes the window; the trip time is the sum of
-/// the stands' times.
+/// that passes, pinned. Each planned stand passes the window (margins 1192.4 and 1083.5
+/// kPa: the drawworks, not the window, sets the speed, as on the steady tables); the trip
+/// time is the sum of the stands' times.
 #[test]
 fn plan_example_first_stands_with_the_transient_mud() {
     let r = trip(PLAN, &["trip.to=\"4444 m\""]);
@@ -311,8 +316,12 @@ fn plan_example_first_stands_with_the_transient_mud() {
     );
     let sum: f64 = r.stands.iter().map(|x| x.stand_time_s).sum();
     assert!((sum - plan.trip_time_s).abs() < 1e-6 * plan.trip_time_s);
-    let speeds: Vec<f64> = r.stands.iter().map(|x| x.cruise_speed_m_s).collect();
-    assert_eq!(speeds, PLANNED_SPEEDS.to_vec());
+    for st in &r.stands {
+        assert_eq!(st.speed_limit, "drawworks");
+    }
+    assert!((r.stands[0].cruise_speed_m_s - 0.5428).abs() < 1e-4);
+    assert_eq!(plan.uniform_speed_m_s, 1.5);
+    assert!(plan.uniform_passes);
     assert!(
         (plan.trip_time_s - PLANNED_TIME_S).abs() < 0.1,
         "{}",

@@ -83,7 +83,10 @@ fn two_mass_on_bottom_refuses_a_ramp_its_coupling_cannot_take() {
 /// share of the limit).
 #[test]
 fn bit_pressure_at_rest_is_only_what_the_gel_holds_beyond_friction() {
-    let s = paper();
+    // The contacts' gel of the steady tables: with the transient mud (the default) the
+    // gel is the mud's faces', and the mud's waves keep running after the string stops.
+    let mut s = paper();
+    s.mud.transient = false;
     let at_rest = || {
         let (mut sim, _) =
             distributed_run::simulator(s.system(), &settings(Mesh::ElementLength(10.0)), 0.01)
@@ -120,7 +123,10 @@ fn bit_pressure_at_rest_is_only_what_the_gel_holds_beyond_friction() {
 /// pulled free) blames the model's range.
 #[test]
 fn a_speed_beyond_the_tables_names_its_cause() {
-    let s = paper();
+    // The steady tables' speed range: the transient mud (the default) stops such a start
+    // at once at the vapour limit, its own validity check.
+    let mut s = paper();
+    s.mud.transient = false;
     let model = builder::build(s.system(), Mesh::ElementLength(10.0)).unwrap();
     let dt = model.stable_time_step_s();
     let n = model.node_count();

@@ -12,8 +12,15 @@ use tripsim::study::trip::{run, workload, TripError, TripRun};
 const FAST: &str = include_str!("../../../examples/trip-out-fast.toml");
 const PLAN: &str = include_str!("../../../examples/trip-out-plan.toml");
 
+/// The planner's logic on the steady tables (`mud.transient = false`): each planned stand
+/// costs several tries, and on the transient mud (the default) a try of a deep stand costs
+/// ten times the string's own step; the transient mud's planned schedule is pinned on the
+/// plan example's first stands in tests/examples.rs.
 fn scenario(text: &str, sets: &[&str]) -> Scenario {
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let sets: Vec<String> = std::iter::once("mud.transient=false")
+        .chain(sets.iter().copied())
+        .map(|s| s.to_string())
+        .collect();
     Scenario::from_toml_str_with_overrides(text, &sets).unwrap_or_else(|e| panic!("{e}"))
 }
 

@@ -11,7 +11,7 @@ pub const G: f64 = 9.80665;
 pub const PI: f64 = std::f64::consts::PI;
 
 /// A straight inclined 1500 m hole, a 100 m BHA, Newtonian water-thin mud without gel or
-/// yield stress, no guide friction: the hook load is the weight along the hole and the
+/// yield stress on the steady tables (`mud.transient = false`), no guide friction: the hook load is the weight along the hole and the
 /// wall friction, and little else. `[trip]` and any other table are appended by `extra`.
 pub fn base(inclination_deg: f64, extra: &str) -> String {
     format!(
@@ -40,6 +40,9 @@ density = "1200 kg/m3"
 rheology = "newtonian"
 viscosity = "1 cP"
 clinging_constant = 0.45
+# The trip's mechanics against hand formulas of the steady, thin mud; the transient mud
+# (the default) is checked on trips in tests/transient_trip.rs and tests/examples.rs.
+transient = false
 
 [rig]
 topdrive_mass = "20 t"

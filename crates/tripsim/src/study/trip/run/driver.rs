@@ -166,6 +166,13 @@ impl Driver<'_> {
         self.energy.transfer_j += dynamic_energy_j(&sim) - before;
         self.note_model(&sim);
         self.sim = sim;
+        // The cruise window is in the old simulator's local time: moved to the new one's
+        // (the new simulator's clock starts at 0), so that the steps of a connection the
+        // new model steps through (the transient mud still moving) are not taken for the
+        // cruise.
+        let shift = offset - self.rec.offset_s;
+        self.rec.cruise_from_s -= shift;
+        self.rec.cruise_to_s -= shift;
         self.rec.offset_s = offset;
         Ok(())
     }
