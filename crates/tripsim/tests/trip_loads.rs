@@ -170,10 +170,12 @@ fn weight_indicator_reads_low_hoisting_high_lowering_and_true_at_rest() {
 ///
 /// Simulated: the mean true hook load over stand 1's cruise less the drag-free static
 /// pick-up load of the moving string (its weight, wall and guide friction at 4500 m)
-/// is what the mud takes: 24.92 kN on the coarse model (25.03 kN on the 10 m mesh). It is
-/// 1.6 % (1.2 %) below the steady drag: the string bounces on the line over the cruise and
-/// the drag is concave in the speed, so its mean over the bounce is below its value at
-/// the mean speed; the bound pinned is 2 %.
+/// is what the mud takes: 25.79 kN on the coarse model with the transient mud (the
+/// default), 1.8 % above the steady drag: its wall shear is the exact laminar law of the
+/// moving wall (where the clinging comes from), not the steady model's given clinging
+/// constant K_c = 0.45. On the steady tables it was 24.92 kN (25.03 kN on the 10 m mesh),
+/// 1.6 % (1.2 %) below: the string bounces on the line over the cruise and the drag is
+/// concave in the speed. The bound pinned is 2 %.
 #[test]
 fn mud_drag_at_stand_1_of_the_trip_out_example() {
     let s = coarse(TRIP_OUT, "4472 m");
@@ -189,7 +191,7 @@ fn mud_drag_at_stand_1_of_the_trip_out_example() {
     );
     let r = trip(&s);
     let sim = r.stands[0].cruise_hook_load_n.unwrap() - st.loads.pick_up_n;
-    assert!((sim - 24_920.0).abs() < 50.0, "{sim}");
+    assert!((sim - 25_792.7).abs() < 50.0, "{sim}");
     assert!((sim / drag - 1.0).abs() < 0.02, "{sim} vs {drag}");
 }
 
