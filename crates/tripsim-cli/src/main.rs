@@ -183,6 +183,10 @@ enum Command {
         /// Seed of the Latin-hypercube samples.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        /// What each case runs: `run` (the single-stand pull) or `trip` (the whole
+        /// [trip], one row per trip) [default: trip for a scenario with [trip], else run].
+        #[arg(long, value_enum)]
+        command: Option<commands::sweep::SweepCommand>,
         /// Output directory, replaced as a whole when the sweep is written [default:
         /// out-sweep/<scenario>/, out-sweep/default/ for the built-in case].
         #[arg(long)]
@@ -206,6 +210,7 @@ fn main() -> ExitCode {
             vary,
             samples,
             seed,
+            command,
             out,
         } => commands::sweep::sweep(
             &input,
@@ -213,6 +218,7 @@ fn main() -> ExitCode {
                 vary: &vary,
                 samples,
                 seed,
+                command,
             },
             out.as_deref(),
             cli.allow_long,

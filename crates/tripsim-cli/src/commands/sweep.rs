@@ -1,9 +1,11 @@
 //! `tripsim sweep`: the cases of a parameter sweep run in parallel, written as sweep.csv,
-//! sweep.parquet and a tornado figure of each varied input's effect. The cases, the table
-//! and the effects come from the library ([`tripsim::study::sweep`]); this file does the I/O.
+//! sweep.parquet and a tornado figure of each varied input's effect. Each case is a
+//! single-stand pull (`run`) or, for a scenario with `[trip]` (or `--command trip`), the
+//! whole trip. The cases, the table and the effects come from the library
+//! ([`tripsim::study::sweep`]); this file does the I/O.
 
 use super::input::Input;
-use crate::figures::tornado::{write_tornado, TORNADO_OUTPUTS};
+use crate::figures::tornado::{write_tornado, TORNADO_OUTPUTS, TRIP_TORNADO_OUTPUTS};
 use crate::terminal::sweep_table::effects_table;
 use crate::write::csv::write_csv;
 use crate::write::folder::write_dir_atomically;
@@ -11,12 +13,23 @@ use anyhow::Result;
 use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;
-use tripsim::study::sweep::{self, Case, CaseResult, Effect, Plan, Sampling, Vary};
+use tripsim::study::sweep::{self, Case, CaseResult, Command, Effect, Plan, Sampling, Vary};
+
+/// What each case of a sweep runs (`--command`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum SweepCommand {
+    /// The scenario's single-stand pull (`tripsim run`).
+    Run,
+    /// The scenario's whole trip, stand by stand (`tripsim trip`).
+    Trip,
+}
 
 pub struct SweepSpec<'a> {
     pub vary: &'a [String],
     pub samples: Option<usize>,
     pub seed: u64,
+    /// The command asked for; without it, `trip` for a scenario with `[trip]`, else `run`.
+    pub command: Option<SweepCommand>,
 }
 
 /// The plan of a sweep from its flags.
@@ -42,27 +55,50 @@ pub fn plan(spec: &SweepSpec) -> Result<Plan> {
 pub fn sweep(input: &Input, spec: &SweepSpec, out: Option<&Path>, allow_long: bool) -> Result<()> {
     let plan = plan(spec)?;
     let (base, name) = input.load()?;
+    let asked = spec.command.map(|c| match c {
+        SweepCommand::Run => Command::Run,
+        SweepCommand::Trip => Command::Trip,
+    });
+    let command = Command::choose(&base, asked)?;
+    // A varied key the command does not read is refused before any case is made.
+    command.check_keys(&plan, base.trip.is_some())?;
     let text = input.text()?;
     let cases = plan.cases()?;
-    let one = tripsim::study::workload::run(&base)
-        .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
-    super::bounded(
-        tripsim::study::workload::sweep(&one, cases.len(), rayon::current_num_threads()),
-        allow_long,
-    )?;
+    let threads = rayon::current_num_threads();
+    // Every case is validated before any runs: a bad value stops the sweep here. A run's
+    // work is the base case's times the cases; a trip's grows with its stands and speed,
+    // so each case's trip is estimated.
+    let validated = cases
+        .par_iter()
+        .map(|case| {
+            let s = sweep::case_scenario(&text, &input.set, case)
+                .map_err(|e| describe(case, &e.to_string()))?;
+            match command {
+                Command::Run => Ok(None),
+                Command::Trip => command
+                    .workload(&s)
+                    .map(Some)
+                    .map_err(|e| describe(case, &e.to_string())),
+            }
+        })
+        .collect::<Result<Vec<_>, String>>()
+        .map_err(|e| anyhow::anyhow!("invalid case of {name}: {e}"))?;
+    let work = match command {
+        Command::Run => {
+            let one = tripsim::study::workload::run(&base)
+                .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
+            tripsim::study::workload::sweep(&one, cases.len(), threads)
+        }
+        Command::Trip => {
+            let each: Vec<_> = validated.into_iter().flatten().collect();
+            tripsim::study::workload::sweep_of(&each, "trips", threads)
+        }
+    };
+    super::bounded(work, allow_long)?;
     let out = &crate::write::folder::Target::new(
         &input.out_folder(out, "out-sweep"),
         input.scenario.as_deref(),
     )?;
-    // Every case is validated before any runs: a bad value stops the sweep here.
-    cases
-        .par_iter()
-        .try_for_each(|case| {
-            sweep::case_scenario(&text, &input.set, case)
-                .map(drop)
-                .map_err(|e| describe(case, &e.to_string()))
-        })
-        .map_err(|e| anyhow::anyhow!("invalid case of {name}: {e}"))?;
 
     let started = Instant::now();
     let bar = crate::terminal::progress::Counter::new(
@@ -75,7 +111,7 @@ pub fn sweep(input: &Input, spec: &SweepSpec, out: Option<&Path>, allow_long: bo
     let results: Vec<CaseResult> = cases
         .par_iter()
         .map(|case| {
-            let r = sweep::run_case(&text, &input.set, case);
+            let r = command.run_case(&text, &input.set, case);
             bar.inc();
             r
         })
@@ -84,25 +120,33 @@ pub fn sweep(input: &Input, spec: &SweepSpec, out: Option<&Path>, allow_long: bo
     let elapsed = started.elapsed();
 
     let table = sweep::table(&results);
-    let effects: Vec<Vec<Effect>> = TORNADO_OUTPUTS
+    let outputs: &[_] = match command {
+        Command::Run => &TORNADO_OUTPUTS,
+        Command::Trip => &TRIP_TORNADO_OUTPUTS,
+    };
+    let effects: Vec<Vec<Effect>> = outputs
         .iter()
         .map(|(field, ..)| sweep::sensitivity(&plan, &results, field))
         .collect();
     let written = write_dir_atomically(out, |dir| {
         write_csv(&dir.join("sweep.csv"), &table)?;
         crate::write::parquet::write_table(&dir.join("sweep.parquet"), &table)?;
-        write_tornado(dir, &effects)
+        write_tornado(dir, outputs, &effects)
     })?;
 
     let failed: Vec<&CaseResult> = results.iter().filter(|r| r.outcome.is_err()).collect();
+    let what = match command {
+        Command::Run => "cases (single-stand pulls)",
+        Command::Trip => "cases (whole trips)",
+    };
     outln!(
-        "sweep of {name}: {} cases in {:.2} s ({:.2} ms per case, {} threads)",
+        "sweep of {name}: {} {what} in {:.2} s ({:.2} ms per case, {} threads)",
         results.len(),
         elapsed.as_secs_f64(),
         elapsed.as_secs_f64() * 1e3 / results.len().max(1) as f64,
-        rayon::current_num_threads()
+        threads
     );
-    out!("{}", effects_table(&effects));
+    out!("{}", effects_table(outputs, &effects));
     super::wrote(
         out,
         "sweep.csv, sweep.parquet, tornado.png, tornado.svg",

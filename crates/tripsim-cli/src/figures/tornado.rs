@@ -18,6 +18,22 @@ pub const TORNADO_OUTPUTS: [(&str, &str, &str, f64); 3] = [
     ),
 ];
 
+/// The outputs of a trip sweep's tornado figure, as [`TORNADO_OUTPUTS`].
+pub const TRIP_TORNADO_OUTPUTS: [(&str, &str, &str, f64); 4] = [
+    ("total_time_s", "trip time", "min", 1.0 / 60.0),
+    ("peak_hook_load_n", "peak hook load", "kN", 1e-3),
+    ("max_swab_pa", "max swab at the bit", "kPa", 1e-3),
+    (
+        "min_pore_margin_pa",
+        "least margin to pore + margin",
+        "kPa",
+        1e-3,
+    ),
+];
+
+/// An output of the tornado figure: (summary field, label, unit for printing, scale).
+pub type Output = (&'static str, &'static str, &'static str, f64);
+
 const WIDTH: u32 = 1200;
 
 const PANEL_HEIGHT: u32 = 300;
@@ -28,19 +44,23 @@ const HIGH_COLOR: RGBColor = RGBColor(214, 39, 40); // red
 
 /// tornado.png and tornado.svg: one panel per output, one bar per varied input from its
 /// low end's effect to its high end's, in percent of the mean over all cases, largest
-/// swing on top.
-pub(crate) fn write_tornado(dir: &Path, effects: &[Vec<Effect>]) -> Result<()> {
+/// swing on top; an effect within the results' numerical noise
+/// ([`tripsim::study::sweep::NOISE_RELATIVE`] of the mean) is written "no effect" below
+/// the bars, never drawn (a bar of round-off would fill the axis).
+pub(crate) fn write_tornado(dir: &Path, outputs: &[Output], effects: &[Vec<Effect>]) -> Result<()> {
     super::chart::register_fonts()?;
-    let height = PANEL_HEIGHT * TORNADO_OUTPUTS.len() as u32;
+    let height = PANEL_HEIGHT * outputs.len() as u32;
     let png = dir.join("tornado.png");
     draw_tornado(
         BitMapBackend::new(&png, (WIDTH, height)).into_drawing_area(),
+        outputs,
         effects,
     )
     .with_context(|| format!("cannot write {}", png.display()))?;
     let svg = dir.join("tornado.svg");
     draw_tornado(
         SVGBackend::new(&svg, (WIDTH, height)).into_drawing_area(),
+        outputs,
         effects,
     )
     .with_context(|| format!("cannot write {}", svg.display()))
@@ -48,6 +68,7 @@ pub(crate) fn write_tornado(dir: &Path, effects: &[Vec<Effect>]) -> Result<()> {
 
 fn draw_tornado<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
+    outputs: &[Output],
     effects: &[Vec<Effect>],
 ) -> Result<()>
 where
@@ -56,13 +77,19 @@ where
     let draw = || -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
         root.fill(&WHITE)?;
         let font = |size: f64| TextStyle::from(("sans-serif", size).into_font());
-        let panels = root.split_evenly((TORNADO_OUTPUTS.len(), 1));
-        for (((_, label, unit, scale), list), panel) in
-            TORNADO_OUTPUTS.iter().zip(effects).zip(panels)
-        {
-            let mut list: Vec<&Effect> = list
+        let panels = root.split_evenly((outputs.len(), 1));
+        for (((_, label, unit, scale), all), panel) in outputs.iter().zip(effects).zip(panels) {
+            let finite = |e: &&Effect| e.low.is_finite() && e.high.is_finite() && e.baseline != 0.0;
+            let mut list: Vec<&Effect> = all
                 .iter()
-                .filter(|e| e.low.is_finite() && e.high.is_finite() && e.baseline != 0.0)
+                .filter(finite)
+                .filter(|e| !e.is_noise())
+                .collect();
+            let none: Vec<&str> = all
+                .iter()
+                .filter(finite)
+                .filter(|e| e.is_noise())
+                .map(|e| e.input.as_str())
                 .collect();
             list.sort_by(|a, b| (b.high - b.low).abs().total_cmp(&(a.high - a.low).abs()));
             let pct = |e: &Effect, v: f64| 100.0 * (v - e.baseline) / e.baseline;
@@ -71,7 +98,7 @@ where
                 .flat_map(|e| [pct(e, e.low).abs(), pct(e, e.high).abs()])
                 .fold(0.0f64, f64::max);
             let reach = if reach > 0.0 { reach * 1.15 } else { 1.0 };
-            let baseline = list.first().map_or(f64::NAN, |e| e.baseline * scale);
+            let baseline = all.first().map_or(f64::NAN, |e| e.baseline * scale);
             let title = format!(
                 "{label} (mean {} {unit})",
                 tripsim::units::format_number(baseline)
@@ -118,6 +145,21 @@ where
                 vec![(0.0, 0.0), (0.0, n as f64)],
                 BLACK.stroke_width(1),
             )))?;
+            if !none.is_empty() {
+                let (ox, oy) = panel.get_base_pixel();
+                let (px, py) =
+                    chart.backend_coord(&(-reach, if list.is_empty() { 0.5 } else { 0.0 }));
+                let text = format!(
+                    "no effect (within {:e} of the mean): {}",
+                    tripsim::study::sweep::NOISE_RELATIVE,
+                    none.join(", ")
+                );
+                let style = font(15.0).pos(plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Left,
+                    plotters::style::text_anchor::VPos::Bottom,
+                ));
+                panel.draw(&Text::new(text, (px - ox + 8, py - oy - 4), style))?;
+            }
         }
         // Legend, top right of the first panel.
         let legend = [("low end", LOW_COLOR), ("high end", HIGH_COLOR)];

@@ -19,6 +19,9 @@ use crate::study::run::{RunError, SummaryRecord};
 use crate::units::{parse_quantity, Dimension};
 use rand_chacha::rand_core::{Rng, SeedableRng};
 
+mod trips;
+pub use trips::{run_trip_case, trip_values, Command};
+
 /// Most cases a sweep may have (a typo in a count should not start a week of runs).
 pub const MAX_CASES: usize = 1_000_000;
 
@@ -719,6 +722,28 @@ pub struct Effect {
     pub baseline: f64,
     pub low: f64,
     pub high: f64,
+}
+
+/// Largest effect, relative to the output's mean over the cases, that is taken for the
+/// results' numerical noise and reported as no effect rather than a bar.
+///
+/// An input that does not change an output still shows a difference: the mean over the
+/// cases and the mean at a level are sums of the same number in another order and count,
+/// which differ by a few units in the last place (relative 1e-16 to 1e-15 for the few to
+/// a million cases of a sweep). The runs themselves repeat bit for bit (the same case
+/// gives the same file), and an input that does change the output changes it by far more:
+/// 1e-9 of a 1.7 MN hook load is 1.7 mN, of a trip's 8 h 29 us, of a 2.5 MPa swab
+/// 2.5 mPa, below what any input worth sweeping moves and 1e6 times the round-off.
+pub const NOISE_RELATIVE: f64 = 1e-9;
+
+impl Effect {
+    /// Whether the effect is within the results' numerical noise ([`NOISE_RELATIVE`] of
+    /// the mean): both ends within it of the mean (an output that is zero in every case
+    /// included).
+    pub fn is_noise(&self) -> bool {
+        let bound = NOISE_RELATIVE * self.baseline.abs();
+        (self.low - self.baseline).abs() <= bound && (self.high - self.baseline).abs() <= bound
+    }
 }
 
 /// Each varied input's effect on `output`.

@@ -153,6 +153,33 @@ pub fn sweep(one: &Workload, cases: usize, threads: usize) -> Workload {
     }
 }
 
+/// The work of a sweep whose cases' work differs (a trip's grows with its stands and
+/// speed): `cases`, each case's estimate, `threads` at a time: their time summed over the
+/// threads, and never less than the longest case; the output and memory of one table row
+/// per case, plus the largest case's memory on every thread (the cases in flight).
+/// `what` names the cases ("trips").
+#[must_use]
+pub fn sweep_of(cases: &[Workload], what: &str, threads: usize) -> Workload {
+    let n = cases.len() as f64;
+    let threads = threads.max(1) as f64;
+    let total_s: f64 = cases.iter().map(|w| w.seconds).sum();
+    let longest = cases.iter().max_by(|a, b| a.seconds.total_cmp(&b.seconds));
+    let largest_memory = cases.iter().map(|w| w.memory_bytes).fold(0.0, f64::max);
+    Workload {
+        key: "--vary".to_string(),
+        value: format!("{} cases", format_number(n)),
+        work: format!(
+            "{} {what}, the longest {} ({})",
+            format_number(n),
+            longest.map_or_else(String::new, |w| w.work.clone()),
+            longest.map_or_else(String::new, |w| duration(w.seconds)),
+        ),
+        seconds: (total_s / threads).max(longest.map_or(0.0, |w| w.seconds)),
+        output_bytes: SWEEP_BYTES_PER_CASE * n,
+        memory_bytes: SWEEP_BYTES_PER_CASE * n + largest_memory * threads,
+    }
+}
+
 /// Bytes of sweep.csv (and memory) per case: inputs and about 40 summary values.
 pub const SWEEP_BYTES_PER_CASE: f64 = 1000.0;
 
