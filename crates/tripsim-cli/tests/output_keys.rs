@@ -88,9 +88,10 @@ fn the_rule_itself() {
     }
 }
 
-/// Run, trip (two stands on the coarse string), sweep, envelope and modes in CSV and
-/// Parquet: every key of every file and of `--json` follows the rule, and a quantity has
-/// one name everywhere (sweep.csv's `peak_hook_load_N` is summary.json's).
+/// Run, trip (two stands on the coarse string), sweep (of the pull and of the trip),
+/// envelope and modes in CSV and Parquet: every key of every file and of `--json` follows
+/// the rule, and a quantity has one name everywhere (sweep.csv's `peak_hook_load_N` is
+/// summary.json's, a trip sweep's `max_swab_Pa` is stands.csv's).
 #[test]
 fn every_output_key_follows_the_convention() {
     let dir = tempfile::tempdir().unwrap();
@@ -141,6 +142,23 @@ fn every_output_key_follows_the_convention() {
             "sweep",
         ],
     );
+    ok(
+        d,
+        &[
+            "sweep",
+            trip_out,
+            "--set",
+            "trip.to=4444 m",
+            "--set",
+            "model.kind=coarse",
+            "--set",
+            "damping.viscous_coefficient=0 N s/m",
+            "--vary",
+            "trip.speed=0.5,0.7",
+            "--out",
+            "sweep-trip",
+        ],
+    );
     let mut found: Vec<(String, BTreeSet<String>)> = Vec::new();
     for folder in ["run", "drun", "trip"] {
         let path = d.join(folder).join("summary.json");
@@ -158,6 +176,7 @@ fn every_output_key_follows_the_convention() {
         "trip/trace.csv",
         "trip/stands.csv",
         "sweep/sweep.csv",
+        "sweep-trip/sweep.csv",
     ] {
         found.push((f.to_string(), csv_header(&d.join(f))));
     }
@@ -167,6 +186,7 @@ fn every_output_key_follows_the_convention() {
         "trip/trace.parquet",
         "trip/stands.parquet",
         "sweep/sweep.parquet",
+        "sweep-trip/sweep.parquet",
     ] {
         found.push((f.to_string(), parquet_names(&d.join(f))));
     }
@@ -199,6 +219,16 @@ fn every_output_key_follows_the_convention() {
         assert!(keys("sweep/sweep.csv").contains(quantity), "{quantity}");
         assert!(keys("run/summary.json").contains(quantity), "{quantity}");
     }
+    // A trip sweep's row names a quantity as the trip's stands.csv or summary.json does.
+    for quantity in ["peak_hook_load_N", "max_swab_Pa", "max_surge_Pa", "min_pore_margin_Pa"] {
+        assert!(keys("sweep-trip/sweep.csv").contains(quantity), "{quantity}");
+        assert!(keys("trip/stands.csv").contains(quantity), "{quantity}");
+    }
+    for quantity in ["total_time_s", "ton_miles", "time_in_motion_s"] {
+        assert!(keys("sweep-trip/sweep.csv").contains(quantity), "{quantity}");
+        assert!(keys("trip/summary.json").contains(quantity), "{quantity}");
+    }
+    assert_eq!(keys("sweep-trip/sweep.csv"), keys("sweep-trip/sweep.parquet"));
     assert_eq!(keys("trip/stands.csv"), keys("trip/stands.parquet"));
     assert_eq!(keys("trip/trace.csv"), keys("trip/trace.parquet"));
 }

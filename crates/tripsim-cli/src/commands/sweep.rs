@@ -14,6 +14,7 @@ use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;
 use tripsim::study::sweep::{self, Case, CaseResult, Command, Effect, Plan, Sampling, Vary};
+use tripsim::study::workload::Workload;
 
 /// What each case of a sweep runs (`--command`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -23,6 +24,9 @@ pub enum SweepCommand {
     /// The scenario's whole trip, stand by stand (`tripsim trip`).
     Trip,
 }
+
+/// Cases validated and estimated at a time before a sweep starts.
+const ESTIMATE_BLOCK: usize = 256;
 
 pub struct SweepSpec<'a> {
     pub vary: &'a [String],
@@ -67,32 +71,41 @@ pub fn sweep(input: &Input, spec: &SweepSpec, out: Option<&Path>, allow_long: bo
     let threads = rayon::current_num_threads();
     // Every case is validated before any runs: a bad value stops the sweep here. A run's
     // work is the base case's times the cases; a trip's grows with its stands and speed,
-    // so each case's trip is estimated.
-    let validated = cases
-        .par_iter()
-        .map(|case| {
-            let s = sweep::case_scenario(&text, &input.set, case)
-                .map_err(|e| describe(case, &e.to_string()))?;
-            match command {
-                Command::Run => Ok(None),
-                Command::Trip => command
-                    .workload(&s)
-                    .map(Some)
-                    .map_err(|e| describe(case, &e.to_string())),
-            }
-        })
-        .collect::<Result<Vec<_>, String>>()
-        .map_err(|e| anyhow::anyhow!("invalid case of {name}: {e}"))?;
+    // so each case's trip is estimated (in blocks: once the first cases alone are past the
+    // time bound, the rest need not be estimated to refuse the sweep).
+    let check = |case: &Case| -> Result<Option<Workload>, String> {
+        let s = sweep::case_scenario(&text, &input.set, case)
+            .map_err(|e| describe(case, &e.to_string()))?;
+        match command {
+            Command::Run => Ok(None),
+            Command::Trip => command
+                .workload(&s)
+                .map(Some)
+                .map_err(|e| describe(case, &e.to_string())),
+        }
+    };
+    let mut each: Vec<Workload> = Vec::new();
+    for block in cases.chunks(ESTIMATE_BLOCK) {
+        let part = block
+            .par_iter()
+            .map(check)
+            .collect::<Result<Vec<_>, String>>()
+            .map_err(|e| anyhow::anyhow!("invalid case of {name}: {e}"))?;
+        each.extend(part.into_iter().flatten());
+        if command == Command::Trip
+            && !allow_long
+            && tripsim::study::workload::sweep_is_past_time(&each, threads)
+        {
+            break;
+        }
+    }
     let work = match command {
         Command::Run => {
             let one = tripsim::study::workload::run(&base)
                 .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
             tripsim::study::workload::sweep(&one, cases.len(), threads)
         }
-        Command::Trip => {
-            let each: Vec<_> = validated.into_iter().flatten().collect();
-            tripsim::study::workload::sweep_of(&each, "trips", threads)
-        }
+        Command::Trip => tripsim::study::workload::sweep_of(&each, cases.len(), "trips", threads),
     };
     super::bounded(work, allow_long)?;
     let out = &crate::write::folder::Target::new(

@@ -153,23 +153,31 @@ pub fn sweep(one: &Workload, cases: usize, threads: usize) -> Workload {
     }
 }
 
-/// The work of a sweep whose cases' work differs (a trip's grows with its stands and
-/// speed): `cases`, each case's estimate, `threads` at a time: their time summed over the
-/// threads, and never less than the longest case; the output and memory of one table row
-/// per case, plus the largest case's memory on every thread (the cases in flight).
-/// `what` names the cases ("trips").
+/// The work of a sweep of `total` cases whose work differs (a trip's grows with its stands
+/// and speed), from the estimates of its first cases (`cases`: all of them, or as many as
+/// it took to pass the time bound: [`sweep_is_past_time`]), `threads` at a time: their time
+/// summed over the threads (scaled by `total / cases.len()` when not all were estimated),
+/// and never less than the longest case; the output and memory of one table row per case,
+/// plus the largest case's memory on every thread (the cases in flight). `what` names the
+/// cases ("trips").
 #[must_use]
-pub fn sweep_of(cases: &[Workload], what: &str, threads: usize) -> Workload {
-    let n = cases.len() as f64;
+pub fn sweep_of(cases: &[Workload], total: usize, what: &str, threads: usize) -> Workload {
+    let n = total as f64;
     let threads = threads.max(1) as f64;
-    let total_s: f64 = cases.iter().map(|w| w.seconds).sum();
+    let estimated = cases.len().max(1) as f64;
+    let total_s: f64 = cases.iter().map(|w| w.seconds).sum::<f64>() * n / estimated;
     let longest = cases.iter().max_by(|a, b| a.seconds.total_cmp(&b.seconds));
     let largest_memory = cases.iter().map(|w| w.memory_bytes).fold(0.0, f64::max);
+    let from = if cases.len() < total {
+        format!(", from the first {} estimated", format_number(cases.len() as f64))
+    } else {
+        String::new()
+    };
     Workload {
         key: "--vary".to_string(),
         value: format!("{} cases", format_number(n)),
         work: format!(
-            "{} {what}, the longest {} ({})",
+            "{} {what}, the longest {} ({}){from}",
             format_number(n),
             longest.map_or_else(String::new, |w| w.work.clone()),
             longest.map_or_else(String::new, |w| duration(w.seconds)),
@@ -178,6 +186,14 @@ pub fn sweep_of(cases: &[Workload], what: &str, threads: usize) -> Workload {
         output_bytes: SWEEP_BYTES_PER_CASE * n,
         memory_bytes: SWEEP_BYTES_PER_CASE * n + largest_memory * threads,
     }
+}
+
+/// Whether the first cases of a sweep alone, `threads` at a time, are past the time bound
+/// [`MAX_SECONDS`]: the rest can only add to it, so the estimate may stop there.
+#[must_use]
+pub fn sweep_is_past_time(cases: &[Workload], threads: usize) -> bool {
+    let s: f64 = cases.iter().map(|w| w.seconds).sum();
+    s / threads.max(1) as f64 > MAX_SECONDS
 }
 
 /// Bytes of sweep.csv (and memory) per case: inputs and about 40 summary values.
