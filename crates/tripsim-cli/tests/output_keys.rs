@@ -220,15 +220,29 @@ fn every_output_key_follows_the_convention() {
         assert!(keys("run/summary.json").contains(quantity), "{quantity}");
     }
     // A trip sweep's row names a quantity as the trip's stands.csv or summary.json does.
-    for quantity in ["peak_hook_load_N", "max_swab_Pa", "max_surge_Pa", "min_pore_margin_Pa"] {
-        assert!(keys("sweep-trip/sweep.csv").contains(quantity), "{quantity}");
+    for quantity in [
+        "peak_hook_load_N",
+        "max_swab_Pa",
+        "max_surge_Pa",
+        "min_pore_margin_Pa",
+    ] {
+        assert!(
+            keys("sweep-trip/sweep.csv").contains(quantity),
+            "{quantity}"
+        );
         assert!(keys("trip/stands.csv").contains(quantity), "{quantity}");
     }
     for quantity in ["total_time_s", "ton_miles", "time_in_motion_s"] {
-        assert!(keys("sweep-trip/sweep.csv").contains(quantity), "{quantity}");
+        assert!(
+            keys("sweep-trip/sweep.csv").contains(quantity),
+            "{quantity}"
+        );
         assert!(keys("trip/summary.json").contains(quantity), "{quantity}");
     }
-    assert_eq!(keys("sweep-trip/sweep.csv"), keys("sweep-trip/sweep.parquet"));
+    assert_eq!(
+        keys("sweep-trip/sweep.csv"),
+        keys("sweep-trip/sweep.parquet")
+    );
     assert_eq!(keys("trip/stands.csv"), keys("trip/stands.parquet"));
     assert_eq!(keys("trip/trace.csv"), keys("trip/trace.parquet"));
 }

@@ -105,9 +105,10 @@ fn a_trip_sweep_has_one_row_per_trip() {
         trip.extend(SHORT);
         trip.extend(["--set", speed_set.as_str(), "--out", out.as_str()]);
         ok(d, &trip);
-        let summary: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(d.join(&out).join("summary.json")).unwrap())
-                .unwrap();
+        let summary: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(d.join(&out).join("summary.json")).unwrap(),
+        )
+        .unwrap();
         let s = &summary["summary"];
         let at = |name: &str| numbers(&table, name)[row];
         assert_eq!(at("total_time_s"), s["total_time_s"].as_f64().unwrap());
@@ -133,7 +134,10 @@ fn a_trip_sweep_has_one_row_per_trip() {
             (v[k], stand_numbers[k], k)
         };
         let (peak, stand, _) = extreme("peak_hook_load_N", true);
-        assert_eq!((at("peak_hook_load_N"), at("peak_hook_load_stand")), (peak, stand));
+        assert_eq!(
+            (at("peak_hook_load_N"), at("peak_hook_load_stand")),
+            (peak, stand)
+        );
         let (swab, stand, _) = extreme("max_swab_Pa", true);
         assert_eq!((at("max_swab_Pa"), at("max_swab_stand")), (swab, stand));
         let (surge, _, _) = extreme("max_surge_Pa", true);
@@ -317,5 +321,8 @@ fn an_input_that_does_not_change_an_output_is_no_effect() {
             .count(),
         3
     );
-    assert!(!svg.contains("well.fracture_pressure (14 ppg"), "drawn as a bar");
+    assert!(
+        !svg.contains("well.fracture_pressure (14 ppg"),
+        "drawn as a bar"
+    );
 }

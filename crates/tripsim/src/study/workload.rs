@@ -169,7 +169,10 @@ pub fn sweep_of(cases: &[Workload], total: usize, what: &str, threads: usize) ->
     let longest = cases.iter().max_by(|a, b| a.seconds.total_cmp(&b.seconds));
     let largest_memory = cases.iter().map(|w| w.memory_bytes).fold(0.0, f64::max);
     let from = if cases.len() < total {
-        format!(", from the first {} estimated", format_number(cases.len() as f64))
+        format!(
+            ", from the first {} estimated",
+            format_number(cases.len() as f64)
+        )
     } else {
         String::new()
     };
@@ -497,6 +500,63 @@ mod tests {
         // 20 s more: 0.036306 / 60 x 20 = 0.012102 s.
         assert!((advance(&one, 60.0, 40.0, 60.0).seconds - 0.012102).abs() < 1e-12);
         assert_eq!(advance(&one, 60.0, 0.0, 60.0).excess(), None);
+    }
+
+    fn case(seconds: f64, memory_bytes: f64) -> Workload {
+        Workload {
+            key: "trip.stands".into(),
+            value: "3".into(),
+            work: format!("a trip of {seconds} s"),
+            seconds,
+            output_bytes: 0.0,
+            memory_bytes,
+        }
+    }
+
+    /// A sweep of cases of unequal work: (10 + 30 + 20) s over 2 threads is 30 s, no less
+    /// than the longest; 100 s and 1 s over 2 threads is the longest, 100 s; memory 1 kB a
+    /// row plus the largest case on each thread: 3000 + 2 x 5e6 B.
+    #[test]
+    fn a_sweep_of_unequal_cases() {
+        let w = sweep_of(
+            &[case(10.0, 1e6), case(30.0, 5e6), case(20.0, 2e6)],
+            3,
+            "trips",
+            2,
+        );
+        assert_eq!(w.seconds, 30.0);
+        assert_eq!(w.memory_bytes, 3000.0 + 2.0 * 5e6);
+        assert_eq!(w.output_bytes, 3000.0);
+        assert_eq!(w.key, "--vary");
+        assert!(
+            w.work
+                .starts_with("3 trips, the longest a trip of 30 s (30 s)"),
+            "{}",
+            w.work
+        );
+        assert_eq!(
+            sweep_of(&[case(100.0, 0.0), case(1.0, 0.0)], 2, "trips", 2).seconds,
+            100.0
+        );
+        // Two of ten cases estimated at 400 s each: past 600 s on 2 threads already
+        // (800 / 2 = 400 s is not; 400 + 900 = 1300, / 2 = 650 s is); the ten scaled from
+        // them: 800 x 10 / 2 / 2 = 2000 s.
+        assert!(!sweep_is_past_time(
+            &[case(400.0, 0.0), case(400.0, 0.0)],
+            2
+        ));
+        assert!(sweep_is_past_time(&[case(400.0, 0.0), case(900.0, 0.0)], 2));
+        let w = sweep_of(&[case(400.0, 0.0), case(400.0, 0.0)], 10, "trips", 2);
+        assert_eq!(w.seconds, 2000.0);
+        assert!(
+            w.work.ends_with(", from the first 2 estimated"),
+            "{}",
+            w.work
+        );
+        assert!(w
+            .excess()
+            .unwrap()
+            .starts_with("--vary: 10 cases would take about 10 trips"));
     }
 
     #[test]

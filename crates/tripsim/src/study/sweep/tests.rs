@@ -257,3 +257,156 @@ fn latin_hypercube_effect_of_a_linear_response() {
     assert!((e[0].low - 5.0).abs() < 1e-9, "{e:?}");
     assert!((e[0].high - 35.0).abs() < 1e-9, "{e:?}");
 }
+
+/// An output that no input changes: the mean of three copies of 0.1 is
+/// (0.1 + 0.1 + 0.1) / 3 = 0.10000000000000002 in binary floating point, so the effect of
+/// each level is 2.8e-17 off the mean, 2.8e-16 of it: round-off, reported as no effect.
+/// An effect of 1e-8 of the mean is past the 1e-9 threshold and is one.
+#[test]
+fn round_off_of_the_mean_is_no_effect() {
+    let p = plan(&["a=1:3:3"], Sampling::Grid);
+    let with = |y: &dyn Fn(f64) -> f64| -> Vec<Effect> {
+        let results: Vec<CaseResult> = p
+            .cases()
+            .unwrap()
+            .into_iter()
+            .map(|c| {
+                let v = y(c.values[0].si);
+                CaseResult {
+                    case: c,
+                    outcome: Ok(vec![("y".into(), v)]),
+                }
+            })
+            .collect();
+        sensitivity(&p, &results, "y")
+    };
+    let flat = with(&|_| 0.1);
+    assert_eq!(flat[0].baseline, 0.10000000000000002);
+    assert_eq!((flat[0].low, flat[0].high), (0.1, 0.1));
+    assert_ne!(
+        flat[0].low, flat[0].baseline,
+        "the round-off this test is about"
+    );
+    assert!(flat[0].is_noise(), "{:?}", flat[0]);
+    // An output that is zero in every case has no effect either.
+    assert!(with(&|_| 0.0)[0].is_noise());
+    // 1 + 1e-8 (a - 2): low and high 1e-8 from the mean of 1 (0.1 ppm of a 1.7 MN hook
+    // load is 17 mN: small, but a change of the output).
+    let small = with(&|a| 1.0 + 1e-8 * (a - 2.0));
+    assert!(!small[0].is_noise(), "{:?}", small[0]);
+    // At the threshold itself: 0.5e-9 either side is noise, 2e-9 is not.
+    assert!(with(&|a| 1.0 + 0.5e-9 * (a - 2.0))[0].is_noise());
+    assert!(!with(&|a| 1.0 + 2e-9 * (a - 2.0))[0].is_noise());
+}
+
+const TRIP_OUT: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../examples/trip-out-4500m.toml"
+));
+const PAPER: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../examples/paper-4500m.toml"
+));
+
+/// A scenario with `[trip]` sweeps the trip unless `run` is asked; `trip` without it is
+/// refused naming --command.
+#[test]
+fn the_command_of_a_sweep() {
+    let trip = Scenario::from_toml_str_with_overrides(TRIP_OUT, &[]).unwrap();
+    let pull = Scenario::from_toml_str_with_overrides(PAPER, &[]).unwrap();
+    assert_eq!(Command::choose(&trip, None), Ok(Command::Trip));
+    assert_eq!(Command::choose(&trip, Some(Command::Run)), Ok(Command::Run));
+    assert_eq!(Command::choose(&pull, None), Ok(Command::Run));
+    let e = Command::choose(&pull, Some(Command::Trip)).unwrap_err();
+    assert_eq!(e.spec, "--command");
+    assert!(e.reason.contains("no [trip] table"), "{e}");
+}
+
+/// Each command refuses the keys it does not read, naming the --vary argument: a run the
+/// [trip] table (with or without one in the scenario), a trip [hoist] and [solver]; the
+/// keys each reads pass.
+#[test]
+fn keys_the_command_does_not_read_are_refused() {
+    let refused = |c: Command, spec: &str, has_trip: bool| {
+        c.check_keys(&plan(&[spec], Sampling::Grid), has_trip)
+            .unwrap_err()
+    };
+    let e = refused(Command::Run, "trip.speed=0.3:0.7:3", true);
+    assert_eq!(e.spec, "trip.speed=0.3:0.7:3");
+    assert!(e.reason.contains("does not read [trip] keys"), "{e}");
+    assert!(e.reason.contains("--command trip"), "{e}");
+    let e = refused(Command::Run, "trip.connection_time=60,90", false);
+    assert!(
+        e.reason.starts_with("the scenario has no [trip] table"),
+        "{e}"
+    );
+    let e = refused(Command::Trip, "hoist.speed=0.3:0.7:3", true);
+    assert!(e.reason.contains("does not read [hoist] keys"), "{e}");
+    let e = refused(Command::Trip, "solver.output_interval=0.01,0.1", true);
+    assert!(e.reason.contains("does not read [solver] keys"), "{e}");
+    assert!(
+        e.to_string().starts_with("--vary solver.output_interval"),
+        "{e}"
+    );
+    for spec in [
+        "trip.speed=0.3:0.7:3",
+        "mud.density=1200,1260",
+        "model.element_length=10,20",
+    ] {
+        assert_eq!(
+            Command::Trip.check_keys(&plan(&[spec], Sampling::Grid), true),
+            Ok(())
+        );
+    }
+    for spec in [
+        "hoist.speed=0.3:0.7:3",
+        "solver.duration=30,60",
+        "mud.density=1200,1260",
+    ] {
+        assert_eq!(
+            Command::Run.check_keys(&plan(&[spec], Sampling::Grid), true),
+            Ok(())
+        );
+    }
+    // The first key the command does not read is the one named.
+    let two = plan(
+        &["mud.density=1200,1260", "hoist.travel=10,28"],
+        Sampling::Grid,
+    );
+    assert_eq!(
+        Command::Trip.check_keys(&two, true).unwrap_err().spec,
+        "hoist.travel=10,28"
+    );
+}
+
+/// The trip ignores [hoist] and [solver], so refusing them loses nothing: a two-stand
+/// coarse trip with every [hoist] and [solver] value changed has the same row.
+#[test]
+fn a_trip_reads_neither_hoist_nor_solver() {
+    let short = [
+        "trip.to=4444 m".to_string(),
+        "model.kind=coarse".to_string(),
+        "damping.viscous_coefficient=0 N s/m".to_string(),
+    ];
+    let case = Case::from_overrides(0, &[]).unwrap();
+    let base = run_trip_case(TRIP_OUT, &short, &case);
+    let mut changed = short.to_vec();
+    changed.extend(
+        [
+            "hoist.speed=0.3 m/s",
+            "hoist.start=3 s",
+            "hoist.ramp_up=8 s",
+            "hoist.travel=10 m",
+            "solver.duration=20 s",
+            "solver.output_interval=0.1 s",
+            "solver.tolerance=1e-5",
+        ]
+        .map(String::from),
+    );
+    let other = run_trip_case(TRIP_OUT, &changed, &case);
+    let row = base.outcome.unwrap();
+    assert_eq!(row, other.outcome.unwrap());
+    let at = |name: &str| row.iter().find(|(k, _)| k == name).unwrap().1;
+    assert_eq!(at("stands"), 2.0);
+    assert!(at("total_time_s") > 0.0 && at("peak_hook_load_n") > 1e6);
+}
