@@ -1,6 +1,6 @@
 //! The `tripsim` Python package: the library's scenarios, runs, whole trips, steady
-//! swab/surge, the trip-speed envelope, axial modes and sweep cases, with numpy arrays for
-//! the trace.
+//! swab/surge, the trip-speed envelope, axial modes and sweeps (of runs and of trips), with
+//! numpy arrays for the trace.
 //!
 //! Values are SI throughout, as in the library; every key is spelt as in the command
 //! line's files ([`tripsim::units::output_key`]: `peak_hook_load_N`, `hook_load_N`).
@@ -43,6 +43,7 @@ fn _tripsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_cases, m)?)?;
     m.add_function(wrap_pyfunction!(run_case, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(trace_units, m)?)?;
     Ok(())
 }

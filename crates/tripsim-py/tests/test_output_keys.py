@@ -62,6 +62,9 @@ def test_every_output_key_follows_the_convention(cli):
         "--set", "solver.duration=2 s", "--format", "both", "--out", "drun")
     cli("trip", trip_out, "--set", "trip.to=4444 m", "--format", "both", "--out", "trip")
     cli("sweep", "--vary", "damping.loss_factor=0.005:0.01:2", "--out", "sweep")
+    short = ["--set", "trip.to=4444 m", "--set", "model.kind=coarse",
+             "--set", "damping.viscous_coefficient=0 N s/m"]
+    cli("sweep", trip_out, *short, "--vary", "trip.speed=0.5,0.7", "--out", "sweep-trip")
     cli("envelope", "--out", "env")
     cli("modes", "--count", "2", "--out", "modes")
     d = cli.dir
@@ -73,10 +76,11 @@ def test_every_output_key_follows_the_convention(cli):
     for folder in ["run", "drun", "trip"]:
         add(f"{folder}/summary.json", keys_of(json.loads((d / folder / "summary.json").read_text())))
     for f in ["run/trace.csv", "drun/trace.csv", "drun/string_force.csv", "trip/trace.csv",
-              "trip/stands.csv", "sweep/sweep.csv", "env/envelope.csv", "modes/modes.csv"]:
+              "trip/stands.csv", "sweep/sweep.csv", "sweep-trip/sweep.csv", "env/envelope.csv",
+              "modes/modes.csv"]:
         add(f, pd.read_csv(d / f, nrows=0).columns)
     for f in ["run/trace.parquet", "drun/string_force.parquet", "trip/trace.parquet",
-              "trip/stands.parquet", "sweep/sweep.parquet"]:
+              "trip/stands.parquet", "sweep/sweep.parquet", "sweep-trip/sweep.parquet"]:
         add(f, pq.read_schema(d / f).names)
     for cmd in [["check", "--json"], ["swab", "--speed", "0.5", "--json"],
                 ["envelope", "--json", "--out", "env2"], ["modes", "--count", "2", "--json", "--out", "m2"],
@@ -97,6 +101,10 @@ def test_every_output_key_follows_the_convention(cli):
     add("envelope()", keys_of(tripsim.envelope(s, "100 m")))
     add("modes()", keys_of(tripsim.modes(s, count=2)))
     add("run_case()", tripsim.run_case(s, tripsim.sweep_cases(["damping.loss_factor=0.005,0.01"])[0]))
+    short_trip = (tripsim.Scenario.from_toml(trip_out).set("damping.viscous_coefficient", "0 N s/m")
+                  .set("trip.to", "4444 m").set("model.kind", "coarse"))
+    add("sweep() of a trip", tripsim.sweep(short_trip, ["trip.speed=0.5,0.7"]).columns)
+    add("run_case() of a trip", tripsim.run_case(short_trip, tripsim.sweep_cases(["trip.speed=0.5,0.7"])[0]))
     sim = tripsim.Simulator(s)
     sim.advance(1.0)
     add("Simulator.state()", sim.state())
@@ -113,3 +121,8 @@ def test_every_output_key_follows_the_convention(cli):
     assert found["run().summary"] <= found["run/summary.json"]
     assert set(found["trip().stands"]) == set(found["trip/stands.csv"]) == set(found["trip/stands.parquet"])
     assert found["run_case()"] == found["sweep/sweep.csv"]
+    # A trip sweep's rows: the command line's columns, its quantities named as the trip's.
+    assert set(found["sweep() of a trip"]) == found["sweep-trip/sweep.csv"] == found["sweep-trip/sweep.parquet"]
+    assert found["run_case() of a trip"] == found["sweep-trip/sweep.csv"]
+    assert {"peak_hook_load_N", "max_swab_Pa", "min_pore_margin_Pa"} <= found["sweep-trip/sweep.csv"] & found["trip/stands.csv"]
+    assert {"total_time_s", "ton_miles"} <= found["sweep-trip/sweep.csv"] & found["trip().summary"]

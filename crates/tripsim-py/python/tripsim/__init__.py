@@ -9,6 +9,7 @@ quantity and its SI unit's symbol (``peak_hook_load_N``, ``max_swab_pressure_Pa`
     r.summary["peak_hook_load_N"], r.trace["hook_load_N"]
     t = tripsim.trip(tripsim.Scenario.from_toml("examples/trip-out-4500m.toml"))
     t.stands["peak_hook_load_N"], t.verdict
+    table = tripsim.sweep(trip_scenario, ["trip.speed=0.3:0.7:3"])  # one row per trip
 """
 
 from ._tripsim import (
@@ -24,6 +25,7 @@ from ._tripsim import (
     run,
     run_case,
     swab,
+    sweep,
     sweep_cases,
     trace_units,
     trip,
@@ -42,6 +44,7 @@ __all__ = [
     "run",
     "run_case",
     "swab",
+    "sweep",
     "sweep_cases",
     "trace_units",
     "trip",

@@ -59,38 +59,41 @@ impl Command {
     ///
     /// The first varied key the command does not read.
     pub fn check_keys(self, plan: &Plan, has_trip: bool) -> Result<(), SweepError> {
-        for v in &plan.varies {
-            let table = v.key.split(['.', '[']).next().unwrap_or("");
-            let reason = match (self, table) {
-                (Command::Run, "trip") if !has_trip => Some(
-                    "the scenario has no [trip] table: the sweep runs single-stand pulls \
-                     (`run`), which do not read [trip] keys"
-                        .to_string(),
-                ),
-                (Command::Run, "trip") => Some(
-                    "a `run` sweep (a single-stand pull) does not read [trip] keys: sweep \
-                     the trip (--command trip) or vary a key the pull reads"
-                        .to_string(),
-                ),
-                (Command::Trip, "hoist") => Some(
-                    "a trip does not read [hoist] keys (it sets each stand's block-speed \
-                     command from [trip]): vary trip.speed, trip.ramp_up, ... or sweep the \
-                     single-stand pull (--command run)"
-                        .to_string(),
-                ),
-                (Command::Trip, "solver") => Some(
-                    "a trip does not read [solver] keys (its time step is its model's, \
-                     model.*; its trace interval trip.output_interval): or sweep the \
-                     single-stand pull (--command run)"
-                        .to_string(),
-                ),
-                _ => None,
-            };
-            if let Some(reason) = reason {
-                return Err(SweepError::new(&v.spec, reason));
+        plan.varies
+            .iter()
+            .try_for_each(|v| self.check_key(&v.key, &v.spec, has_trip))
+    }
+
+    /// Refuse one key path (`spec`: the argument it came in, for the message) if the
+    /// command does not read it, as [`Command::check_keys`].
+    ///
+    /// # Errors
+    ///
+    /// A key of a table the command does not read.
+    pub fn check_key(self, key: &str, spec: &str, has_trip: bool) -> Result<(), SweepError> {
+        let table = key.trim().split(['.', '[']).next().unwrap_or("");
+        let reason = match (self, table) {
+            (Command::Run, "trip") if !has_trip => {
+                "the scenario has no [trip] table: the sweep runs single-stand pulls \
+                 (`run`), which do not read [trip] keys"
             }
-        }
-        Ok(())
+            (Command::Run, "trip") => {
+                "a `run` sweep (a single-stand pull) does not read [trip] keys: sweep the \
+                 trip (--command trip) or vary a key the pull reads"
+            }
+            (Command::Trip, "hoist") => {
+                "a trip does not read [hoist] keys (it sets each stand's block-speed command \
+                 from [trip]): vary trip.speed, trip.ramp_up, ... or sweep the single-stand \
+                 pull (--command run)"
+            }
+            (Command::Trip, "solver") => {
+                "a trip does not read [solver] keys (its time step is its model's, model.*; \
+                 its trace interval trip.output_interval): or sweep the single-stand pull \
+                 (--command run)"
+            }
+            _ => return Ok(()),
+        };
+        Err(SweepError::new(spec, reason))
     }
 
     /// The estimated work of one case of this command (validated beforehand).
