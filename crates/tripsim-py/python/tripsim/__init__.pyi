@@ -11,6 +11,7 @@ from ._tripsim import (
     run as run,
     run_case as run_case,
     swab as swab,
+    sweep as sweep,
     sweep_cases as sweep_cases,
     trace_units as trace_units,
     trip as trip,

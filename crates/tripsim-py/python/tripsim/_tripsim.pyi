@@ -171,11 +171,32 @@ def sweep_cases(
     than 1 000 000 cases raise ValueError before any is made."""
 
 def run_case(
-    scenario: Scenario, case: dict[str, Any], allow_long: bool = False
+    scenario: Scenario,
+    case: dict[str, Any],
+    allow_long: bool = False,
+    command: Optional[str] = None,
 ) -> dict[str, Any]:
-    """One case's row of the sweep table (``case``, ``<key>``, ``<key>_si``, the summary
-    outputs, ``error``), as ``tripsim sweep`` writes it (GIL released). A case past the
+    """One case's row of the sweep table (``case``, ``<key>``, ``<key>_si``, the outputs,
+    ``error``), as ``tripsim sweep`` writes it (GIL released): the trip's row for a
+    scenario with ``[trip]``, else the single-stand pull's; ``command`` ("run", "trip")
+    chooses, and a key the command does not read raises ValueError. A case past the
     bounds raises ValueError as :func:`run` (``allow_long`` as there)."""
+
+def sweep(
+    scenario: Scenario,
+    vary: list[str],
+    samples: Optional[int] = None,
+    seed: int = 0,
+    command: Optional[str] = None,
+    allow_long: bool = False,
+    threads: Optional[int] = None,
+) -> Any:
+    """A whole sweep, as ``tripsim sweep`` runs it: a pandas DataFrame of sweep.csv's
+    columns, one row per case (units in ``df.attrs["units"]``). A scenario with
+    ``[trip]`` sweeps its trip (one row per trip), else its single-stand pull; ``command``
+    ("run", "trip") chooses. Keys the command does not read, invalid cases and work past
+    the bounds raise before any case runs. Cases run on ``threads`` threads with the GIL
+    released; Ctrl-C stops them (KeyboardInterrupt). Needs pandas."""
 
 def trace_units() -> dict[str, str]:
     """SI unit of each trace column."""
