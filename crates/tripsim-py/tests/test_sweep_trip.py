@@ -2,6 +2,11 @@
 [trip] give the trip rows of `tripsim sweep` on the same cases (the same numbers, to the
 last bit), refuse a key the command does not read, and the Dask example sweeps trips."""
 
+import os
+import signal
+import threading
+import time
+
 import pandas as pd
 import pytest
 
@@ -110,3 +115,25 @@ def test_dask_example_sweeps_trips(cli):
     pd.testing.assert_frame_equal(gathered[local.columns], local, check_exact=True)
     assert list(table["total_time_s"]) == list(local["total_time_s"])
     assert len(gathered) == 3
+
+
+@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals")
+def test_ctrl_c_stops_a_sweep_after_the_cases_being_run():
+    """A sweep of 6 whole example trips on the 10 m string (each 10-40 s) is stopped by
+    SIGINT, as Ctrl-C sends it, with KeyboardInterrupt once the trips being run end: two
+    threads, so within about one trip (here the 0.7 m/s trips, the fastest, first)."""
+    s = tripsim.Scenario.from_toml(ROOT / "examples/trip-out-4500m.toml").set("trip.to", "3900 m")
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    started = time.monotonic()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            tripsim.sweep(s, ["trip.speed=0.7,0.7,0.7,0.7,0.7,0.7"], threads=2)
+    finally:
+        timer.cancel()
+    # Six trips of 22 stands on two threads would take three trips' time.
+    elapsed = time.monotonic() - started
+    one = time.monotonic()
+    tripsim.trip(s)
+    one = time.monotonic() - one
+    assert elapsed < 1.5 * one + 1.0, (elapsed, one)
