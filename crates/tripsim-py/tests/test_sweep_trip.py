@@ -119,10 +119,14 @@ def test_dask_example_sweeps_trips(cli):
 
 @pytest.mark.skipif(threading.current_thread() is not threading.main_thread(), reason="signals")
 def test_ctrl_c_stops_a_sweep_after_the_cases_being_run():
-    """A sweep of 6 whole example trips on the 10 m string (each 10-40 s) is stopped by
-    SIGINT, as Ctrl-C sends it, with KeyboardInterrupt once the trips being run end: two
-    threads, so within about one trip (here the 0.7 m/s trips, the fastest, first)."""
-    s = tripsim.Scenario.from_toml(ROOT / "examples/trip-out-4500m.toml").set("trip.to", "3900 m")
+    """A sweep of 6 trips (the trip-out example's first 11 stands on the 10 m string) on
+    two threads is stopped by SIGINT, as Ctrl-C sends it, with KeyboardInterrupt once the
+    two trips being run end: within about the time of a sweep of 2 such trips on two
+    threads, where the whole sweep takes three times that."""
+    s = tripsim.Scenario.from_toml(ROOT / "examples/trip-out-4500m.toml").set("trip.to", "4200 m")
+    started = time.monotonic()
+    assert len(tripsim.sweep(s, ["trip.speed=0.7,0.7"], threads=2)) == 2
+    pair = time.monotonic() - started
     timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     started = time.monotonic()
@@ -131,9 +135,5 @@ def test_ctrl_c_stops_a_sweep_after_the_cases_being_run():
             tripsim.sweep(s, ["trip.speed=0.7,0.7,0.7,0.7,0.7,0.7"], threads=2)
     finally:
         timer.cancel()
-    # Six trips of 22 stands on two threads would take three trips' time.
     elapsed = time.monotonic() - started
-    one = time.monotonic()
-    tripsim.trip(s)
-    one = time.monotonic() - one
-    assert elapsed < 1.5 * one + 1.0, (elapsed, one)
+    assert elapsed < 1.5 * pair + 1.0, (elapsed, pair)
