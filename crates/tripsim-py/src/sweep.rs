@@ -10,7 +10,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
-use tripsim::study::sweep::{Case, CaseResult, Cell, Command, Plan, Sampling, Vary};
+use tripsim::study::sweep::trips::{CaseWorkError, Command};
+use tripsim::study::sweep::{Case, CaseResult, Cell, Plan, Sampling, Vary};
 use tripsim::study::workload::Workload;
 
 /// How often the waiting thread looks at Ctrl-C while the cases run.
@@ -190,7 +191,13 @@ pub(crate) fn sweep<'py>(
             let s = tripsim::study::sweep::case_scenario(&text, &fixed, case)
                 .map_err(|e| (case.clone(), e.into()))?;
             if command == Command::Trip {
-                each.push(command.workload(&s).map_err(|e| (case.clone(), e))?);
+                each.push(command.workload(&s).map_err(|e| {
+                    let e: tripsim::error::Error = match e {
+                        CaseWorkError::Run(e) => e.into(),
+                        CaseWorkError::Trip(e) => e.into(),
+                    };
+                    (case.clone(), e)
+                })?);
                 if !allow_long && tripsim::study::workload::sweep_is_past_time(&each, threads) {
                     break;
                 }

@@ -13,7 +13,8 @@ use anyhow::Result;
 use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;
-use tripsim::study::sweep::{self, Case, CaseResult, Command, Effect, Plan, Sampling, Vary};
+use tripsim::study::sweep::trips::Command;
+use tripsim::study::sweep::{self, Case, CaseResult, Effect, Plan, Sampling, Vary};
 use tripsim::study::workload::Workload;
 
 /// What each case of a sweep runs (`--command`).

@@ -19,8 +19,7 @@ use crate::study::run::{RunError, SummaryRecord};
 use crate::units::{parse_quantity, Dimension};
 use rand_chacha::rand_core::{Rng, SeedableRng};
 
-mod trips;
-pub use trips::{run_trip_case, trip_values, Command};
+pub mod trips;
 
 /// Most cases a sweep may have (a typo in a count should not start a week of runs).
 pub const MAX_CASES: usize = 1_000_000;

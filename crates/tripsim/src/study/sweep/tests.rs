@@ -1,5 +1,6 @@
 //! Unit tests of `sweep.rs`.
 
+use super::trips::*;
 use super::*;
 
 fn plan(specs: &[&str], sampling: Sampling) -> Plan {

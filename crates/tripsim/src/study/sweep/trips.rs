@@ -16,6 +16,15 @@ use crate::scenario::Scenario;
 use crate::study::trip::TripSummary;
 use crate::study::workload::Workload;
 
+/// Why a case's work cannot be estimated: the run's mesh, or what the trip's plan refuses.
+#[derive(Debug, thiserror::Error)]
+pub enum CaseWorkError {
+    #[error(transparent)]
+    Run(#[from] crate::string::mesh::DistributedError),
+    #[error(transparent)]
+    Trip(#[from] crate::study::trip::TripError),
+}
+
 /// What a sweep runs on each case.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Command {
@@ -102,7 +111,7 @@ impl Command {
     ///
     /// What the run's or the trip's estimate refuses (a mesh that cannot be built, a
     /// trace past the memory bound).
-    pub fn workload(self, s: &Scenario) -> Result<Workload, crate::error::Error> {
+    pub fn workload(self, s: &Scenario) -> Result<Workload, CaseWorkError> {
         Ok(match self {
             Command::Run => crate::study::workload::run(s)?,
             Command::Trip => crate::study::trip::workload(s)?.as_workload(),
