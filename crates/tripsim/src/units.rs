@@ -442,6 +442,86 @@ pub fn output_key(field: &str) -> String {
     field.to_string()
 }
 
+/// Oil barrel, 42 US gallons, exactly 0.158 987 294 928 m³ (NIST SP 811, B.8: 1.589 873 E-01).
+pub const BARREL_M3: f64 = 42.0 * US_GALLON_M3;
+
+/// The unit system of what a command prints and writes (`--units`, `[output] units`):
+/// SI, or the oilfield units of a North American rig's floor. Values are SI inside; they
+/// are converted only where they are printed, written to a table or drawn.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum UnitSystem {
+    #[default]
+    Si,
+    Field,
+}
+
+impl UnitSystem {
+    /// The spelling of a scenario file and of `--units`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            UnitSystem::Si => "si",
+            UnitSystem::Field => "field",
+        }
+    }
+}
+
+impl std::str::FromStr for UnitSystem {
+    type Err = String;
+    /// `"si"` or `"field"`, in any ASCII case.
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "si" => Ok(UnitSystem::Si),
+            "field" => Ok(UnitSystem::Field),
+            _ => Err(format!(
+                "unknown unit system \"{s}\"; expected \"si\" or \"field\""
+            )),
+        }
+    }
+}
+
+/// The field unit of each SI unit suffix of an output key ([`output_key`]): (SI suffix,
+/// field suffix, SI value of one field unit). Longest suffix first, so that a key matches
+/// its own unit (`_kg_m3` before `_m3`, `_N_s_m` and `_N_m` before `_m`). A torque
+/// (`torque_N_m`) and a force per length (`_N_m`) share a spelling; the torque is told by
+/// its name. The factors are the exact definitions above (1959 yard and pound, the US
+/// gallon of 231 in³, standard gravity); NIST SP 811 (2008), Appendix B.8, lists them as
+/// lbf 4.448 222 N, psi 6.894 757 kPa, lb/gal 119.8264 kg/m³, ft 0.3048 m, ft/min
+/// 5.08e-3 m/s, bbl 0.158 987 3 m³, lb/ft 1.488 164 kg/m, lbf/ft 14.593 90 N/m,
+/// lbf ft 1.355 818 N m, cP 1e-3 Pa s, hp 745.6999 W.
+pub const FIELD_SUFFIXES: [(&str, &str, f64); 15] = [
+    ("torque_N_m", "torque_klbf_ft", 1e3 * POUND_FORCE_N * FOOT_M),
+    ("_N_s_m", "_lbf_s_ft", POUND_FORCE_N / FOOT_M),
+    ("_kg_m3", "_ppg", PPG_KG_M3),
+    ("_m_s2", "_ft_s2", FOOT_M),
+    ("_Pa_s", "_cP", CENTIPOISE_PA_S),
+    ("_kg_m", "_lb_ft", POUND_KG / FOOT_M),
+    ("_N_m", "_lbf_ft", POUND_FORCE_N / FOOT_M),
+    ("_m_s", "_ft_min", FOOT_M / 60.0),
+    ("_m3", "_bbl", BARREL_M3),
+    ("_m2", "_in2", INCH_M * INCH_M),
+    ("_Pa", "_psi", PSI_PA),
+    ("_kg", "_lb", POUND_KG),
+    ("_N", "_klbf", 1e3 * POUND_FORCE_N),
+    ("_W", "_hp", HORSEPOWER_W),
+    ("_m", "_ft", FOOT_M),
+];
+
+/// An output key in field units and the SI value of one unit of it: `hook_load_N` ->
+/// (`hook_load_klbf`, 4448.22 N), so that a field value is the SI value divided by the
+/// factor. A key without an SI suffix of [`FIELD_SUFFIXES`] (`t_s`, counts, ratios,
+/// `_Hz`, texts) stays as it is, factor 1.
+#[must_use]
+pub fn field_key(si_key: &str) -> (String, f64) {
+    let key = output_key(si_key);
+    for (si, field, factor) in FIELD_SUFFIXES {
+        if let Some(stem) = key.strip_suffix(si) {
+            return (format!("{stem}{field}"), factor);
+        }
+    }
+    (key, 1.0)
+}
+
 /// [`output_key`] applied to every key of a JSON value (objects within arrays too).
 pub fn output_keys(value: serde_json::Value) -> serde_json::Value {
     use serde_json::Value;
@@ -709,6 +789,49 @@ mod tests {
         assert_eq!(
             nested,
             serde_json::json!({"a_N": [{"b_Pa": 1}], "c": {"d_W": 2}})
+        );
+    }
+
+    #[test]
+    fn field_keys_and_their_factors() {
+        // 1 klbf = 1000 x 0.453 592 37 kg x 9.806 65 m/s2 = 4448.221 615 260 5 N.
+        let (k, f) = field_key("hook_load_N");
+        assert_eq!(k, "hook_load_klbf");
+        assert!((f - 4_448.221_615_260_5).abs() < 1e-9);
+        // 1 psi = 4.448 221 615 260 5 N / (0.0254 m)^2 = 6894.757 293 168 Pa.
+        let (k, f) = field_key("max_swab_Pa");
+        assert_eq!(k, "max_swab_psi");
+        assert!((f - 6_894.757_293_168).abs() < 1e-6);
+        // 1 ppg = 0.453 592 37 kg / 3.785 411 784e-3 m3 = 119.826 427 3 kg/m3.
+        let (k, f) = field_key("min_emw_kg_m3");
+        assert_eq!(k, "min_emw_ppg");
+        assert!((f - 119.826_427_3).abs() < 1e-6);
+        // 1 ft/min = 0.3048 m / 60 s = 0.00508 m/s.
+        let (k, f) = field_key("cruise_speed_m_s");
+        assert_eq!(k, "cruise_speed_ft_min");
+        assert!((f - 0.005_08).abs() < 1e-15);
+        assert_eq!(field_key("bit_depth_m").0, "bit_depth_ft");
+        assert_eq!(field_key("ax_m_s2").0, "ax_ft_s2");
+        // 1 bbl = 42 x 231 in3 = 9702 x 0.0254^3 m3 = 0.158 987 294 928 m3.
+        let (k, f) = field_key("trip_tank_m3");
+        assert_eq!(k, "trip_tank_bbl");
+        assert!((f - 0.158_987_294_928).abs() < 1e-15);
+        // A torque: 1 klbf ft = 4448.2216 N x 0.3048 m = 1355.817 948 N m.
+        let (k, f) = field_key("rotating_torque_N_m");
+        assert_eq!(k, "rotating_torque_klbf_ft");
+        assert!((f - 1_355.817_948_331_4).abs() < 1e-6);
+        // A force per length: 1 lbf/ft = 4.448 221 6 N / 0.3048 m = 14.593 903 N/m.
+        let (k, f) = field_key("normal_force_N_m");
+        assert_eq!(k, "normal_force_lbf_ft");
+        assert!((f - 14.593_902_937).abs() < 1e-8);
+        assert_eq!(field_key("damping_N_s_m").0, "damping_lbf_s_ft");
+        for unchanged in ["t_s", "stand", "window", "mode_1_0.5_Hz", "ton_miles"] {
+            assert_eq!(field_key(unchanged), (unchanged.to_string(), 1.0));
+        }
+        assert_eq!("Field".parse::<UnitSystem>(), Ok(UnitSystem::Field));
+        assert_eq!(
+            "metric".parse::<UnitSystem>().unwrap_err(),
+            "unknown unit system \"metric\"; expected \"si\" or \"field\""
         );
     }
 }

@@ -7,6 +7,7 @@
 //! been checked; nothing re-validates them.
 
 pub mod error;
+pub mod plausible;
 pub mod raw;
 mod read;
 pub mod trip;
@@ -23,7 +24,7 @@ pub use crate::string::system::DrillingSystem;
 pub use crate::well::geometry::{BhaSection, DrillString, Well};
 
 pub use error::ScenarioError;
-pub use validate::apply_override;
+pub use validate::{apply_override, output_units};
 pub use validated::{ModelKind, Scenario, ScenarioFile, RUN_TABLES};
 
 #[cfg(test)]

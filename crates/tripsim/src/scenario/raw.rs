@@ -86,6 +86,16 @@ pub struct RawScenario {
     pub model: Option<RawModel>,
     /// Optional: a whole trip, stand by stand (`tripsim trip`).
     pub trip: Option<RawTrip>,
+    /// Optional: how the commands print and write (`units = "si"` or `"field"`).
+    pub output: Option<RawOutput>,
+}
+
+/// The `[output]` table as written.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawOutput {
+    /// "si" (the default) or "field"; `--units` wins over it.
+    pub units: Option<String>,
 }
 
 /// A pore or fracture pressure as written: a quantity (an equivalent mud weight or a
