@@ -9,6 +9,7 @@ mod terminal;
 
 mod commands;
 mod figures;
+mod shown;
 mod write;
 
 use clap::{Parser, Subcommand};

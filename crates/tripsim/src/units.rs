@@ -484,13 +484,14 @@ impl std::str::FromStr for UnitSystem {
 /// field suffix, SI value of one field unit). Longest suffix first, so that a key matches
 /// its own unit (`_kg_m3` before `_m3`, `_N_s_m` and `_N_m` before `_m`). A torque
 /// (`torque_N_m`) and a force per length (`_N_m`) share a spelling; the torque is told by
-/// its name. The factors are the exact definitions above (1959 yard and pound, the US
+/// its name, and a gel strength is in the driller's lbf/100ft2. The factors are the exact definitions above (1959 yard and pound, the US
 /// gallon of 231 in³, standard gravity); NIST SP 811 (2008), Appendix B.8, lists them as
 /// lbf 4.448 222 N, psi 6.894 757 kPa, lb/gal 119.8264 kg/m³, ft 0.3048 m, ft/min
 /// 5.08e-3 m/s, bbl 0.158 987 3 m³, lb/ft 1.488 164 kg/m, lbf/ft 14.593 90 N/m,
 /// lbf ft 1.355 818 N m, cP 1e-3 Pa s, hp 745.6999 W.
-pub const FIELD_SUFFIXES: [(&str, &str, f64); 15] = [
+pub const FIELD_SUFFIXES: [(&str, &str, f64); 16] = [
     ("torque_N_m", "torque_klbf_ft", 1e3 * POUND_FORCE_N * FOOT_M),
+    ("gel_strength_Pa", "gel_strength_lbf_100ft2", LBF_PER_100FT2_PA),
     ("_N_s_m", "_lbf_s_ft", POUND_FORCE_N / FOOT_M),
     ("_kg_m3", "_ppg", PPG_KG_M3),
     ("_m_s2", "_ft_s2", FOOT_M),
@@ -825,6 +826,10 @@ mod tests {
         assert_eq!(k, "normal_force_lbf_ft");
         assert!((f - 14.593_902_937).abs() < 1e-8);
         assert_eq!(field_key("damping_N_s_m").0, "damping_lbf_s_ft");
+        // 1 lbf/100ft2 = 4.448 221 6 N / (100 x 0.3048^2 m2) = 0.478 802 6 Pa.
+        let (k, f) = field_key("gel_strength_Pa");
+        assert_eq!(k, "gel_strength_lbf_100ft2");
+        assert!((f - 0.478_802_589_8).abs() < 1e-9);
         for unchanged in ["t_s", "stand", "window", "mode_1_0.5_Hz", "ton_miles"] {
             assert_eq!(field_key(unchanged), (unchanged.to_string(), 1.0));
         }

@@ -112,7 +112,7 @@ fn write_drag(out: &Target, d: &Drag) -> Result<folder::Written> {
         let path = dir.join("drag.csv");
         let mut w = csv::Writer::from_path(&path)
             .with_context(|| format!("cannot write {}", path.display()))?;
-        w.write_record([
+        let (names, f) = crate::write::csv::header(&[
             "bit_depth_m",
             "bit_tvd_m",
             "friction_cased",
@@ -122,25 +122,26 @@ fn write_drag(out: &Target, d: &Drag) -> Result<folder::Written> {
             "rotating_N",
             "rotating_torque_N_m",
             "mud_drag_N",
-        ])?;
+        ]);
+        w.write_record(&names)?;
         for r in &d.rows {
             w.write_record([
-                number(r.bit_depth_m),
-                number(r.bit_tvd_m),
+                number(r.bit_depth_m / f[0]),
+                number(r.bit_tvd_m / f[1]),
                 number(r.friction_cased),
                 number(r.friction_open_hole),
-                number(r.pick_up_n),
-                number(r.slack_off_n),
-                number(r.rotating_n),
-                number(r.rotating_torque_n_m),
-                number(r.mud_drag_n),
+                number(r.pick_up_n / f[4]),
+                number(r.slack_off_n / f[5]),
+                number(r.rotating_n / f[6]),
+                number(r.rotating_torque_n_m / f[7]),
+                number(r.mud_drag_n / f[8]),
             ])?;
         }
         w.flush()?;
         let path = dir.join("drag_tension.csv");
         let mut w = csv::Writer::from_path(&path)
             .with_context(|| format!("cannot write {}", path.display()))?;
-        w.write_record([
+        let (names, f) = crate::write::csv::header(&[
             "friction_cased",
             "friction_open_hole",
             "motion",
@@ -148,17 +149,18 @@ fn write_drag(out: &Target, d: &Drag) -> Result<folder::Written> {
             "tension_N",
             "normal_force_N_m",
             "torque_N_m",
-        ])?;
+        ]);
+        w.write_record(&names)?;
         for c in &d.tension {
             for p in &c.profile.points {
                 w.write_record([
                     number(c.friction.cased),
                     number(c.friction.open_hole),
                     c.profile.motion.name().to_string(),
-                    number(p.md_m),
-                    number(p.tension_n),
-                    number(p.normal_force_n_m),
-                    number(p.torque_n_m),
+                    number(p.md_m / f[3]),
+                    number(p.tension_n / f[4]),
+                    number(p.normal_force_n_m / f[5]),
+                    number(p.torque_n_m / f[6]),
                 ])?;
             }
         }

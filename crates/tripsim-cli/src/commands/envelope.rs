@@ -50,7 +50,7 @@ fn write_envelope(out: &Target, env: &tripsim::mud::envelope::Envelope) -> Resul
         let path = dir.join("envelope.csv");
         let mut w = csv::Writer::from_path(&path)
             .with_context(|| format!("cannot write {}", path.display()))?;
-        w.write_record([
+        let (names, f) = crate::write::csv::header(&[
             "bit_depth_m",
             "tvd_m",
             "swab_allowance_Pa",
@@ -61,20 +61,21 @@ fn write_envelope(out: &Target, env: &tripsim::mud::envelope::Envelope) -> Resul
             "run_limit",
             "pull_critical_depth_m",
             "run_critical_depth_m",
-        ])?;
+        ]);
+        w.write_record(&names)?;
         let limit = |l: tripsim::mud::envelope::Limit| crate::terminal::text::serde_name(&l);
         for r in &env.rows {
             w.write_record([
-                number(r.bit_depth_m),
-                number(r.true_vertical_depth_m),
-                number(r.swab_allowance_pa),
-                number(r.surge_allowance_pa),
-                number(r.max_pull_speed_m_s),
+                number(r.bit_depth_m / f[0]),
+                number(r.true_vertical_depth_m / f[1]),
+                number(r.swab_allowance_pa / f[2]),
+                number(r.surge_allowance_pa / f[3]),
+                number(r.max_pull_speed_m_s / f[4]),
                 limit(r.pull_limit),
-                number(r.max_run_speed_m_s),
+                number(r.max_run_speed_m_s / f[6]),
                 limit(r.run_limit),
-                number(r.pull_critical_depth_m),
-                number(r.run_critical_depth_m),
+                number(r.pull_critical_depth_m / f[8]),
+                number(r.run_critical_depth_m / f[9]),
             ])?;
         }
         w.flush()?;

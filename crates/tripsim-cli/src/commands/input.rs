@@ -5,6 +5,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use tripsim::scenario::{Scenario, ScenarioFile};
+use tripsim::units::UnitSystem;
 
 /// The built-in default case: the paper's 4500 m pull.
 const DEFAULT_SCENARIO: &str = include_str!("../../../../examples/paper-4500m.toml");
@@ -31,6 +32,18 @@ pub(crate) struct Input {
     /// Override a scenario value, e.g. --set mud.density="11 ppg" (repeatable).
     #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
     pub(crate) set: Vec<String>,
+    /// Units of the terminal tables, the CSV and Parquet tables and the figures: si, or
+    /// field (klbf, ft, psi, ppg, ft/min, bbl) [default: the scenario's [output] units,
+    /// else si]. summary.json and --json stay SI.
+    #[arg(long, value_enum)]
+    pub(crate) units: Option<Units>,
+}
+
+/// `--units`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum Units {
+    Si,
+    Field,
 }
 
 impl Input {
@@ -64,15 +77,25 @@ impl Input {
     /// Read, override and validate a scenario with every table a run needs: bad input
     /// stops here, before any simulation.
     pub(crate) fn load(&self) -> Result<(Scenario, String)> {
-        let (file, name) = self.load_file()?;
+        let (file, name, hints) = self.read()?;
         let scenario = file
             .into_run()
-            .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
+            .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}{}", hinted(&hints)))?;
+        warn(&hints);
         Ok((scenario, name))
     }
 
     /// Read, override and validate a scenario; the run tables may be absent.
     pub(crate) fn load_file(&self) -> Result<(ScenarioFile, String)> {
+        let (file, name, hints) = self.read()?;
+        warn(&hints);
+        Ok((file, name))
+    }
+
+    /// The validated scenario, its name, and the warnings of its implausible bare numbers
+    /// (carried by the error when the scenario is invalid); chooses the output's unit
+    /// system (`--units`, else `[output] units`, else SI).
+    fn read(&self) -> Result<(ScenarioFile, String, Vec<String>)> {
         let (text, name) = match &self.scenario {
             Some(p) => (
                 std::fs::read_to_string(p)
@@ -92,8 +115,61 @@ impl Input {
             let path = folder.join(named);
             Some(std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display())))
         };
+        let table = self.overridden(&text);
+        let hints = self.implausible(table.as_ref());
         let scenario = ScenarioFile::from_toml_str_with_files(&text, &self.set, &read)
-            .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
-        Ok((scenario, name))
+            .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}{}", hinted(&hints)))?;
+        let from_file = table
+            .and_then(|t| tripsim::scenario::raw::RawScenario::from_table(t).ok())
+            .map(|raw| tripsim::scenario::output_units(&raw))
+            .transpose()
+            .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?
+            .flatten();
+        crate::shown::set(match self.units {
+            Some(Units::Si) => UnitSystem::Si,
+            Some(Units::Field) => UnitSystem::Field,
+            None => from_file.unwrap_or_default(),
+        });
+        Ok((scenario, name, hints))
+    }
+
+    /// The scenario's TOML with the `--set` overrides applied (`None` when it does not
+    /// parse: the validation says why).
+    fn overridden(&self, text: &str) -> Option<toml::Table> {
+        let mut table: toml::Table = text.parse().ok()?;
+        for o in &self.set {
+            tripsim::scenario::apply_override(&mut table, o).ok()?;
+        }
+        Some(table)
+    }
+
+    /// The warnings of the implausible bare numbers, with the `--set` spelling for a
+    /// value set on the command line.
+    fn implausible(&self, table: Option<&toml::Table>) -> Vec<String> {
+        let Some(table) = table else {
+            return Vec::new();
+        };
+        let set_keys: Vec<&str> = self
+            .set
+            .iter()
+            .filter_map(|s| s.split_once('=').map(|(k, _)| k.trim()))
+            .collect();
+        tripsim::scenario::plausible::implausible_values(table)
+            .iter()
+            .map(|i| i.message(set_keys.contains(&i.key.as_str())))
+            .collect()
+    }
+}
+
+/// The warnings added to an error: "; mud.density = 11 kg/m3 is implausible; ...".
+fn hinted(hints: &[String]) -> String {
+    hints.iter().map(|h| format!("\n  note: {h}")).collect()
+}
+
+/// The warnings on standard error.
+fn warn(hints: &[String]) {
+    use std::io::Write;
+    for h in hints {
+        let _ = writeln!(std::io::stderr(), "warning: {h}");
     }
 }

@@ -108,7 +108,8 @@ fn write_modes(out: &Target, modes: &tripsim::string::mesh::Modes) -> Result<fol
         let path = dir.join("modes.csv");
         let mut w = csv::Writer::from_path(&path)
             .with_context(|| format!("cannot write {}", path.display()))?;
-        let mut header = vec!["depth_m".to_string()];
+        let (depth_name, depth_unit) = crate::shown::key("depth_m");
+        let mut header = vec![depth_name];
         header.extend(
             modes
                 .frequencies_hz
@@ -118,7 +119,7 @@ fn write_modes(out: &Target, modes: &tripsim::string::mesh::Modes) -> Result<fol
         );
         w.write_record(&header)?;
         for (i, depth) in modes.node_depths_m.iter().enumerate() {
-            let mut rec = vec![number(*depth)];
+            let mut rec = vec![number(*depth / depth_unit)];
             rec.extend(modes.shapes.iter().map(|shape| number(shape[i])));
             w.write_record(&rec)?;
         }

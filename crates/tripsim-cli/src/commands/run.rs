@@ -164,12 +164,20 @@ fn write_distributed_run_into(
         let path = dir.join("string_force.csv");
         let mut w = csv::Writer::from_path(&path)
             .with_context(|| format!("cannot write {}", path.display()))?;
+        // `force_at_<depth>m_N`, in field units `force_at_<depth>ft_klbf`.
+        let (depth_unit, length) = match crate::shown::key("x_m") {
+            (k, f) if k.ends_with("_ft") => ("ft", f),
+            (_, f) => ("m", f),
+        };
+        let (force_key, force) = crate::shown::key("x_N");
+        let force_suffix = force_key.trim_start_matches("x_").to_string();
         let mut header = vec!["t_s".to_string()];
-        header.extend(
-            run.element_depths_m
-                .iter()
-                .map(|z| format!("force_at_{}m_N", number(*z))),
-        );
+        header.extend(run.element_depths_m.iter().map(|z| {
+            format!(
+                "force_at_{}{depth_unit}_{force_suffix}",
+                number(*z / length)
+            )
+        }));
         w.write_record(&header)?;
         w.flush()?;
         // The body by hand through one reused line buffer: millions of numbers, none of
@@ -181,7 +189,7 @@ fn write_distributed_run_into(
             push_number(&mut line, *t);
             for f in row {
                 line.push(',');
-                push_number(&mut line, *f);
+                push_number(&mut line, *f / force);
             }
             line.push('\n');
             std::io::Write::write_all(&mut out, line.as_bytes())

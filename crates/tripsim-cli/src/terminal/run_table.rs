@@ -2,6 +2,7 @@
 //! string's own numbers.
 
 use super::text::{row, verdict_text};
+use crate::shown::{pressure, Kind};
 use std::fmt::Write;
 use std::time::Duration;
 use tripsim::sim::results::Summary;
@@ -13,19 +14,19 @@ pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f6
     row(
         &mut s,
         "static stretch",
-        format!("{:.4} m", m.static_stretch_m),
+        format!("{:.4} {}", Kind::Length.of(m.static_stretch_m), Kind::Length.unit()),
     );
     row(
         &mut s,
         "hook load at rest",
-        format!("{:.1} kN", m.static_hook_load_n / 1e3),
+        Kind::Force.show(m.static_hook_load_n),
     );
     row(
         &mut s,
         "peak hook load",
         format!(
-            "{:.1} kN at {:.3} s",
-            m.peak_hook_load_n / 1e3,
+            "{} at {:.3} s",
+            Kind::Force.show(m.peak_hook_load_n),
             m.peak_hook_load_time_s
         ),
     );
@@ -44,23 +45,23 @@ pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f6
     row(
         &mut s,
         "max swab pressure",
-        format!("{:.1} kPa", m.max_swab_pressure_pa / 1e3),
+        pressure(m.max_swab_pressure_pa),
     );
     row(
         &mut s,
         "bottom-hole pressure min / max",
         format!(
-            "{:.1} / {:.1} kPa (EMW {:.1} / {:.1} kg/m3)",
-            m.min_bottom_hole_pressure_pa / 1e3,
-            m.max_bottom_hole_pressure_pa / 1e3,
-            m.min_equivalent_mud_weight_kg_m3,
-            m.max_equivalent_mud_weight_kg_m3
+            "{} / {} (EMW {} / {})",
+            pressure(m.min_bottom_hole_pressure_pa),
+            pressure(m.max_bottom_hole_pressure_pa),
+            Kind::Density.show(m.min_equivalent_mud_weight_kg_m3),
+            Kind::Density.show(m.max_equivalent_mud_weight_kg_m3)
         ),
     );
     row(
         &mut s,
         "max surge pressure",
-        format!("{:.1} kPa", m.max_surge_pressure_pa / 1e3),
+        pressure(m.max_surge_pressure_pa),
     );
     window_rows(&mut s, m);
     row(
@@ -75,9 +76,9 @@ pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f6
         &mut s,
         "peak tension top / bottom of pipe",
         format!(
-            "{:.1} / {:.1} kN",
-            m.peak_tension_top_n / 1e3,
-            m.peak_tension_bottom_n / 1e3
+            "{} / {}",
+            Kind::Force.show(m.peak_tension_top_n),
+            Kind::Force.show(m.peak_tension_bottom_n)
         ),
     );
     row(
@@ -115,17 +116,16 @@ pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f6
 /// The run's window rows: the least pore margin and the largest fracture excess over the
 /// exposed open hole and the run, with when and where, and the verdict.
 fn window_rows(s: &mut String, m: &Summary) {
-    use tripsim::units::{from_si, Dimension};
     let Some(verdict) = m.window_verdict else {
         return;
     };
-    let psi = |p: f64| from_si(p, "psi", Dimension::Pressure).unwrap_or(f64::NAN);
     let at =
         |v: Option<f64>, t: Option<f64>, md: Option<f64>, tvd: Option<f64>| match (v, t, md, tvd) {
             (Some(v), Some(t), Some(md), Some(tvd)) => format!(
-                "{:.1} kPa ({:.1} psi) at {t:.3} s, {md:.1} m MD ({tvd:.1} m TVD)",
-                v / 1e3,
-                psi(v)
+                "{} at {t:.3} s, {} MD ({} TVD)",
+                pressure(v),
+                Kind::Length.show(md),
+                Kind::Length.show(tvd)
             ),
             _ => "not given".to_string(),
         };
@@ -168,11 +168,11 @@ pub fn distributed_table(d: &tripsim::sim::results::DistributedSummary) -> Strin
         &mut s,
         "peak axial force",
         format!(
-            "{:.1} kN at {:.1} m, {:.3} s (static there {:.1} kN, ratio {:.3})",
-            f.peak_force_n / 1e3,
-            f.peak_depth_m,
+            "{} at {}, {:.3} s (static there {}, ratio {:.3})",
+            Kind::Force.show(f.peak_force_n),
+            Kind::Length.show(f.peak_depth_m),
             f.peak_time_s,
-            f.static_force_n / 1e3,
+            Kind::Force.show(f.static_force_n),
             f.dynamic_to_static_ratio
         ),
     );
@@ -180,9 +180,9 @@ pub fn distributed_table(d: &tripsim::sim::results::DistributedSummary) -> Strin
         &mut s,
         "least axial force",
         format!(
-            "{:.1} kN at {:.1} m, {:.3} s",
-            f.min_force_n / 1e3,
-            f.min_depth_m,
+            "{} at {}, {:.3} s",
+            Kind::Force.show(f.min_force_n),
+            Kind::Length.show(f.min_depth_m),
             f.min_time_s
         ),
     );

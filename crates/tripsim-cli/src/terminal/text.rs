@@ -15,18 +15,21 @@ pub(super) fn row(s: &mut String, label: &str, value: String) {
     let _ = writeln!(s, "  {label:<46} {value}");
 }
 
-/// A pressure in SI and field units: "1234.5 Pa (0.179 psi)".
+/// A pressure in SI and field units: "12.3 Pa (0.0018 psi)" below 1 kPa, else in kPa or
+/// MPa and psi ([`crate::shown::pressure`]).
 pub(super) fn pa_psi(p: f64) -> String {
     use tripsim::units::{from_si, Dimension};
+    if p.abs() >= 1e3 {
+        return crate::shown::pressure(p);
+    }
     let psi = from_si(p, "psi", Dimension::Pressure).unwrap_or(f64::NAN);
     format!("{p:.1} Pa ({psi:.2} psi)")
 }
 
-/// A pressure in kPa and psi (6894.757 Pa), one decimal each.
+/// A pressure in kPa (MPa from 10 MPa on) and psi (6894.757 Pa), the chosen unit
+/// system's first ([`crate::shown::pressure`]).
 pub(super) fn kpa_psi(p: f64) -> String {
-    use tripsim::units::{from_si, Dimension};
-    let psi = from_si(p, "psi", Dimension::Pressure).unwrap_or(f64::NAN);
-    format!("{:.1} kPa ({psi:.1} psi)", p / 1e3)
+    crate::shown::pressure(p)
 }
 
 /// A force in SI and field units.

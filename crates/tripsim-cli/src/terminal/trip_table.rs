@@ -1,6 +1,7 @@
 //! The summary `trip` prints: the trip's totals, peaks and the stands outside the window.
 
 use super::text::kpa_psi;
+use crate::shown::Kind;
 use std::fmt::Write as _;
 use tripsim::study::trip::TripRun;
 
@@ -31,14 +32,16 @@ pub(crate) fn table(name: &str, run: &TripRun, elapsed: std::time::Duration) -> 
     let s = &run.summary;
     let mut o = String::new();
     let h = |t: f64| format!("{:.0} s ({:.2} h)", t, t / 3600.0);
-    let kn = |f: f64| format!("{:.1} kN", f / 1e3);
+    let kn = |f: f64| Kind::Force.show(f);
+    let m = |x: f64| Kind::Length.show(x);
+    let speed = |v: f64| Kind::Speed.show(v);
     let _ = writeln!(
         o,
-        "trip of {name}: {} stands, {}, bit {:.1} m -> {:.1} m ({} model)",
+        "trip of {name}: {} stands, {}, bit {} -> {} ({} model)",
         s.stands,
         super::text::serde_name(&s.direction),
-        s.bit_start_m,
-        s.bit_end_m,
+        m(s.bit_start_m),
+        m(s.bit_end_m),
         s.model.kind
     );
     let mut row = |label: &str, value: String| {
@@ -53,8 +56,10 @@ pub(crate) fn table(name: &str, run: &TripRun, elapsed: std::time::Duration) -> 
         row(
             "planned schedule (trip.speed = \"plan\")",
             format!(
-                "{} stands run {} times in all, grid {:.3} m/s",
-                s.stands, p.tries, p.resolution_m_s
+                "{} stands run {} times in all, grid {}",
+                s.stands,
+                p.tries,
+                speed(p.resolution_m_s)
             ),
         );
         for (first, last, lo, hi, limit) in schedule_groups(run) {
@@ -64,17 +69,17 @@ pub(crate) fn table(name: &str, run: &TripRun, elapsed: std::time::Duration) -> 
                 format!("    stands {first}-{last}")
             };
             let v = if hi - lo < 5e-4 {
-                format!("{lo:.3} m/s")
+                speed(lo)
             } else {
-                format!("{lo:.3}-{hi:.3} m/s")
+                format!("{}-{}", speed(lo), speed(hi))
             };
             row(&stands, format!("{v} ({limit})"));
         }
         row(
             "  best uniform speed (least window-set speed)",
             format!(
-                "{:.3} m/s: trip time {}, {}",
-                p.uniform_speed_m_s,
+                "{}: trip time {}, {}",
+                speed(p.uniform_speed_m_s),
                 h(p.uniform_time_s),
                 if p.uniform_passes {
                     "inside the window"
@@ -134,16 +139,19 @@ pub(crate) fn table(name: &str, run: &TripRun, elapsed: std::time::Duration) -> 
     row(
         "EMW at the bit, least / largest",
         format!(
-            "{:.1} / {:.1} kg/m3 (stands {} / {})",
-            s.min_emw.value, s.max_emw.value, s.min_emw.stand, s.max_emw.stand
+            "{} / {} (stands {} / {})",
+            Kind::Density.show(s.min_emw.value),
+            Kind::Density.show(s.max_emw.value),
+            s.min_emw.stand,
+            s.max_emw.stand
         ),
     );
     let worst = |w: &Option<tripsim::study::trip::run::WorstMargin>| match w {
         Some(w) => format!(
-            "{} at {:.1} m MD ({:.1} m TVD), stand {}",
+            "{} at {} MD ({} TVD), stand {}",
             kpa_psi(w.value_pa),
-            w.depth_m,
-            w.tvd_m,
+            m(w.depth_m),
+            m(w.tvd_m),
             w.stand
         ),
         None => "no edge given".to_string(),

@@ -26,11 +26,22 @@ pub fn push_number(buf: &mut String, v: f64) {
     };
 }
 
+/// A table's header in the chosen unit system ([`crate::shown`]) and the SI value of one
+/// unit of each column, to divide its numbers by.
+pub(crate) fn header(names: &[&str]) -> (Vec<String>, Vec<f64>) {
+    names.iter().map(|n| crate::shown::key(n)).unzip()
+}
+
 pub(crate) fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
     let tr = &sim.trace;
     let mut w =
         csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    w.write_record(tripsim::study::run::TRACE_COLUMNS.iter().map(|c| c.name))?;
+    let names: Vec<&str> = tripsim::study::run::TRACE_COLUMNS
+        .iter()
+        .map(|c| c.name)
+        .collect();
+    let (names, factors) = header(&names);
+    w.write_record(&names)?;
     let flag = |b: bool| if b { "1" } else { "0" };
     for i in 0..tr.len() {
         let nums = [
@@ -53,7 +64,11 @@ pub(crate) fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
             tr.equivalent_mud_weight_kg_m3[i],
             tr.block_command_m[i],
         ];
-        let mut rec: Vec<String> = nums.iter().map(|&v| number(v)).collect();
+        let mut rec: Vec<String> = nums
+            .iter()
+            .zip(&factors)
+            .map(|(&v, f)| number(v / f))
+            .collect();
         rec.push(flag(tr.top_stuck[i]).into());
         rec.push(flag(tr.bha_stuck[i]).into());
         rec.push(flag(tr.gel_broken[i]).into());
@@ -63,8 +78,10 @@ pub(crate) fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
     Ok(())
 }
 
-/// sweep.csv: one row per case, numbers in their shortest exact form (empty for NaN).
+/// sweep.csv and stands.csv: one row per case, numbers in their shortest exact form
+/// (empty for NaN), in the chosen unit system.
 pub(crate) fn write_csv(path: &Path, table: &[Column]) -> Result<()> {
+    let table = &crate::shown::columns(table.to_vec());
     let mut w =
         csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
     w.write_record(table.iter().map(|c| c.name.as_str()))?;

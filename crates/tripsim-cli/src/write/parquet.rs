@@ -73,13 +73,22 @@ pub fn write_trace(path: &Path, trace: &Trace) -> Result<()> {
     for (info, values) in trace_columns(trace) {
         match values {
             ColumnValues::Number(v) => {
+                // In the chosen unit system, as trace.csv.
+                let shown = crate::shown::columns(vec![Column {
+                    name: info.name.to_string(),
+                    unit: info.unit.to_string(),
+                    cells: Vec::new(),
+                }]);
+                let (name, factor) = crate::shown::key(info.name);
                 fields.push(field(
-                    info.name,
+                    &name,
                     DataType::Float64,
-                    info.unit,
+                    &shown[0].unit,
                     info.description,
                 ));
-                arrays.push(Arc::new(Float64Array::from(v.to_vec())));
+                arrays.push(Arc::new(Float64Array::from_iter_values(
+                    v.iter().map(|x| x / factor),
+                )));
             }
             ColumnValues::Flag(v) => {
                 fields.push(field(info.name, DataType::Boolean, "", info.description));
@@ -96,12 +105,20 @@ pub fn write_trace(path: &Path, trace: &Trace) -> Result<()> {
 pub fn write_force_map(path: &Path, map: &ForceMap) -> Result<()> {
     let mut fields = vec![field("t_s", DataType::Float64, "s", "time")];
     let mut arrays: Vec<ArrayRef> = vec![Arc::new(Float64Array::from(map.times_s.to_vec()))];
+    // As string_force.csv: `force_at_<depth>m_N`, in field units `force_at_<depth>ft_klbf`.
+    let (length_key, length) = crate::shown::key("x_m");
+    let depth_unit = length_key.trim_start_matches("x_").to_string();
+    let (force_key, force) = crate::shown::key("x_N");
+    let force_unit = force_key.trim_start_matches("x_").to_string();
     for (e, depth) in map.element_depths_m.iter().enumerate() {
-        let name = format!("force_at_{}m_N", super::csv::number(*depth));
+        let name = format!(
+            "force_at_{}{depth_unit}_{force_unit}",
+            super::csv::number(*depth / length)
+        );
         let mut f = field(
             &name,
             DataType::Float64,
-            "N",
+            &force_unit,
             "axial force at the element midpoint (static + elastic + damping), tension positive",
         );
         let mut meta = f.metadata().clone();
@@ -113,14 +130,16 @@ pub fn write_force_map(path: &Path, map: &ForceMap) -> Result<()> {
         f = f.with_metadata(meta);
         fields.push(f);
         arrays.push(Arc::new(Float64Array::from_iter_values(
-            map.force_n.iter().map(|row| row[e]),
+            map.force_n.iter().map(|row| row[e] / force),
         )));
     }
     write_batch(path, fields, arrays)
 }
 
-/// A sweep table: numbers as float64 (NaN where a case has none), texts as strings.
+/// A sweep table: numbers as float64 (NaN where a case has none), texts as strings; in
+/// the chosen unit system, as the CSV tables.
 pub fn write_table(path: &Path, columns: &[Column]) -> Result<()> {
+    let columns = &crate::shown::columns(columns.to_vec());
     let mut fields = Vec::new();
     let mut arrays: Vec<ArrayRef> = Vec::new();
     for c in columns {

@@ -17,25 +17,27 @@ pub(crate) fn write_stands(path: &Path, run: &TripRun) -> Result<()> {
 pub(crate) fn write_trace(path: &Path, tr: &TripTrace) -> Result<()> {
     let mut w =
         csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    w.write_record(TRACE_COLUMNS.iter().map(|c| c.name))?;
+    let names: Vec<&str> = TRACE_COLUMNS.iter().map(|c| c.name).collect();
+    let (names, f) = super::csv::header(&names);
+    w.write_record(&names)?;
     for i in 0..tr.len() {
         w.write_record([
-            number(tr.t_s[i]),
+            number(tr.t_s[i] / f[0]),
             tr.stand[i].to_string(),
             u8::from(tr.slips[i]).to_string(),
-            number(tr.bit_depth_m[i]),
-            number(tr.hook_load_n[i]),
-            number(tr.weight_indicator_n[i]),
-            number(tr.fast_line_tension_n[i]),
-            number(tr.dead_line_tension_n[i]),
-            number(tr.derrick_load_n[i]),
-            number(tr.max_equivalent_derrick_load_n[i]),
-            number(tr.top_speed_m_s[i]),
-            number(tr.bit_speed_m_s[i]),
-            number(tr.pressure_change_pa[i]),
-            number(tr.bottom_hole_pressure_pa[i]),
-            number(tr.emw_kg_m3[i]),
-            number(tr.level_drop_m[i]),
+            number(tr.bit_depth_m[i] / f[3]),
+            number(tr.hook_load_n[i] / f[4]),
+            number(tr.weight_indicator_n[i] / f[5]),
+            number(tr.fast_line_tension_n[i] / f[6]),
+            number(tr.dead_line_tension_n[i] / f[7]),
+            number(tr.derrick_load_n[i] / f[8]),
+            number(tr.max_equivalent_derrick_load_n[i] / f[9]),
+            number(tr.top_speed_m_s[i] / f[10]),
+            number(tr.bit_speed_m_s[i] / f[11]),
+            number(tr.pressure_change_pa[i] / f[12]),
+            number(tr.bottom_hole_pressure_pa[i] / f[13]),
+            number(tr.emw_kg_m3[i] / f[14]),
+            number(tr.level_drop_m[i] / f[15]),
         ])?;
     }
     w.flush()?;
