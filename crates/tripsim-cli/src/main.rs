@@ -155,6 +155,11 @@ enum Command {
         /// beside stands.csv.
         #[arg(long, value_enum, default_value_t = parquet::Format::Csv)]
         format: parquet::Format,
+        /// Stands to zoom into (stand_<n>.png/.svg: hook load, block and bit speed,
+        /// pressure at the bit), e.g. 1-3,7 [default: the first, the worst (least margin
+        /// to the window's edge, else largest peak hook load) and the last].
+        #[arg(long, value_name = "LIST")]
+        stands: Option<String>,
     },
     /// Run a scenario and write trace.csv, summary.json and the plots.
     Run {
@@ -196,9 +201,18 @@ fn main() -> ExitCode {
     write::folder::install_signal_cleanup();
     let result = match cli.command {
         Command::Check { input, json } => commands::check::check(&input, json),
-        Command::Trip { input, out, format } => {
-            commands::trip::trip(&input, out.as_deref(), format, cli.allow_long)
-        }
+        Command::Trip {
+            input,
+            out,
+            format,
+            stands,
+        } => commands::trip::trip(
+            &input,
+            out.as_deref(),
+            format,
+            stands.as_deref(),
+            cli.allow_long,
+        ),
         Command::Run { input, out, format } => {
             commands::run::run(&input, out.as_deref(), format, cli.allow_long)
         }

@@ -12,7 +12,13 @@ use anyhow::Result;
 use std::path::Path;
 
 /// Run the trip of a scenario and write its files.
-pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool) -> Result<()> {
+pub fn trip(
+    input: &Input,
+    out: Option<&Path>,
+    format: Format,
+    stands: Option<&str>,
+    allow_long: bool,
+) -> Result<()> {
     let (scenario, name) = input.load()?;
     let Some(t) = &scenario.trip else {
         anyhow::bail!(
@@ -20,6 +26,7 @@ pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool)
              (see examples/trip-out-4500m.toml)"
         );
     };
+    let asked = stands.map(|text| parse_stands(text, t.stands)).transpose()?;
     let out = &Target::new(
         &input.out_folder(out, "out-trip"),
         input.scenario.as_deref(),
@@ -38,6 +45,17 @@ pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool)
     bar.finish();
     let run = run?;
     let elapsed = started.elapsed();
+    let zooms = match &asked {
+        Some(list) => list
+            .iter()
+            .map(|&n| trip_figures::Zoom {
+                stand: n,
+                why: "asked".into(),
+            })
+            .collect(),
+        None => trip_figures::default_zooms(&run),
+    };
+    let zoom_files: Vec<String> = zooms.iter().map(trip_figures::Zoom::stem).collect();
     let written = write_dir_atomically(out, |dir| {
         // stands.csv in every format (one row per stand, small); the Parquet tables beside.
         write_stands(&dir.join("stands.csv"), &run)?;
@@ -55,7 +73,7 @@ pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool)
             )?;
         }
         write_summary(&dir.join("summary.json"), &scenario, &run)?;
-        trip_figures::write_figures(dir, &scenario, &run)
+        trip_figures::write_figures(dir, &scenario, &run, &zooms)
     })?;
     out!("{}", table(&name, &run, elapsed));
     let tables = match format {
@@ -65,8 +83,69 @@ pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool)
     };
     super::wrote(
         out,
-        &format!("{tables}, summary.json, hook_load, broomstick, emw, trip_speed .png/.svg"),
+        &format!(
+            "{tables}, summary.json, hook_load, trip_schedule, broomstick, emw, trip_speed, {} .png/.svg",
+            zoom_files.join(", ")
+        ),
         written,
         false,
     )
+}
+
+/// `--stands 1-3,7`: stand numbers and ranges of them, each between 1 and the trip's
+/// number of stands, in the order given without repeats; refused before any run.
+pub(crate) fn parse_stands(text: &str, stands: usize) -> Result<Vec<usize>> {
+    let bad = |why: String| anyhow::anyhow!("--stands {text}: {why}");
+    let mut out: Vec<usize> = Vec::new();
+    for part in text.split(',').map(str::trim) {
+        let number = |s: &str| -> Result<usize> {
+            s.trim().parse::<usize>().map_err(|_| {
+                bad(format!(
+                    "\"{part}\" is not a stand number or a range of them; write e.g. --stands 1-3,7"
+                ))
+            })
+        };
+        let (a, b) = match part.split_once('-') {
+            Some((a, b)) => (number(a)?, number(b)?),
+            None => (number(part)?, number(part)?),
+        };
+        if a == 0 || b == 0 {
+            return Err(bad("stands are numbered from 1".to_string()));
+        }
+        if a > b {
+            return Err(bad(format!("the range {part} runs backwards")));
+        }
+        if b > stands {
+            return Err(bad(format!(
+                "the trip has {stands} stands; stand {b} is past the last"
+            )));
+        }
+        for n in a..=b {
+            if !out.contains(&n) {
+                out.push(n);
+            }
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_stands;
+
+    #[test]
+    fn stand_lists_and_ranges() {
+        assert_eq!(parse_stands("1-3,7", 155).unwrap(), [1, 2, 3, 7]);
+        assert_eq!(parse_stands("5, 2-3,3", 5).unwrap(), [5, 2, 3]);
+        for (text, why) in [
+            ("0-2", "numbered from 1"),
+            ("3-1", "runs backwards"),
+            ("156", "the trip has 155 stands"),
+            ("a", "is not a stand number"),
+            ("", "is not a stand number"),
+        ] {
+            let e = parse_stands(text, 155).unwrap_err().to_string();
+            assert!(e.contains(why) && e.starts_with("--stands"), "{text}: {e}");
+        }
+    }
 }

@@ -1,17 +1,18 @@
-//! Figures of a trip (PNG and SVG): the true hook load and the weight indicator's reading
-//! over the trip, hook load against bit depth with the static pick-up and slack-off lines
-//! with the mud's drag at each stand's cruise speed and without it (the "broomstick"), the equivalent mud weight at the bit against bit depth inside the
-//! pore-fracture window, and the trip speed against bit depth with the envelope.
-//!
-//! The axes here are x-y charts whose x may go back and forth (bit depth over a trip), so
-//! they are drawn by this module rather than the time-series figure of `chart.rs`; the
-//! fonts and sizes are the same.
+//! Figures of a trip (PNG and SVG), drawn as planners read them ([`super::plot`]): the
+//! hook load over the trip as the rig's chart recorder draws it (a thin pen against clock
+//! time, the connections shaded, each stand's peak from every solver step marked), the
+//! trip schedule (bit depth down against clock time), and with depth down the vertical
+//! axis: the hook load against bit depth with the static pick-up and slack-off lines with
+//! the mud's drag at each stand's cruise speed and without it (the "broomstick"), the
+//! equivalent mud weight at the bit inside the pore-fracture window, and the trip speed
+//! with the envelope; and per-stand zooms (`stand_<n>`): hook load, block and bit speed,
+//! and the pressure change and pressure at the bit over the stand. Values in the chosen
+//! unit system ([`crate::shown`]).
 
-use anyhow::{anyhow, Context, Result};
-use plotters::coord::Shift;
-use plotters::element::DashedPathElement;
-use plotters::prelude::*;
-use plotters::style::FontStyle;
+use super::plot::{series, write, Panel, Plot, Series, Style};
+use super::plot::{BLUE, GREEN, GREY, ORANGE, PURPLE, RED};
+use crate::shown::Kind;
+use anyhow::{anyhow, Result};
 use std::path::Path;
 use tripsim::scenario::trip::TripDirection;
 use tripsim::scenario::Scenario;
@@ -20,233 +21,326 @@ use tripsim::study::trip::run::steady_mud_drag_n;
 use tripsim::study::trip::TripRun;
 use tripsim::GRAVITY_M_S2;
 
-const WIDTH: u32 = 1200;
-const HEIGHT: u32 = 700;
-const BLUE: RGBColor = RGBColor(31, 119, 180);
-const RED: RGBColor = RGBColor(214, 39, 40);
-const GREEN: RGBColor = RGBColor(44, 160, 44);
-const PURPLE: RGBColor = RGBColor(148, 103, 189);
-const ORANGE: RGBColor = RGBColor(230, 120, 0);
-const GREY: RGBColor = RGBColor(120, 120, 120);
-/// Most points of a drawn line: a longer series is thinned to the least and largest value
-/// of each of this many slices, which keeps every peak.
-const MAX_POINTS: usize = 4000;
-
-/// How a series is drawn.
-#[derive(Clone, Copy, PartialEq)]
-enum Style {
-    Line,
-    Dashed,
-    Dots,
-}
-
-struct Series {
-    points: Vec<(f64, f64)>,
-    label: String,
-    color: RGBColor,
-    style: Style,
-}
-
-struct Chart<'a> {
-    stem: &'a str,
-    title: &'a str,
-    x_label: &'a str,
-    y_label: &'a str,
-    series: Vec<Series>,
-}
-
-/// The least and largest point of each slice of a long series, in order.
-fn thin(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
-    if points.len() <= MAX_POINTS {
-        return points.to_vec();
+/// A figure of depth against one quantity, depth down (1100 x 1000 px with its legend).
+fn depth_plot(stem: &str, title: &str, x_label: String, series: Vec<Series>) -> Plot<'static> {
+    Plot {
+        stem: stem.to_string(),
+        title: title.to_string(),
+        x_label,
+        panels: vec![Panel {
+            y_label: Kind::Length.label("bit depth, measured"),
+            series,
+            depth_down: true,
+        }],
+        bands: Vec::new(),
+        band_label: "",
+        clock_hours: false,
+        x_range: None,
+        size: (1300, 1000),
     }
-    let slices = MAX_POINTS / 2;
-    let per = points.len().div_ceil(slices);
-    let mut out = Vec::with_capacity(2 * slices + 1);
-    for chunk in points.chunks(per) {
-        let (mut lo, mut hi) = (0, 0);
-        for (i, p) in chunk.iter().enumerate() {
-            if p.1 < chunk[lo].1 {
-                lo = i;
+}
+
+/// Series of SI (depth, value) points as (value, depth) in the chosen units, for a
+/// depth-down figure.
+fn depth_down(series: Vec<Series>, kind: Kind) -> Vec<Series> {
+    series
+        .into_iter()
+        .map(|s| Series {
+            points: s
+                .points
+                .iter()
+                .map(|&(d, v)| (kind.of(v), Kind::Length.of(d)))
+                .collect(),
+            ..s
+        })
+        .collect()
+}
+
+/// The intervals where the slips hold the string (the connections), in hours of trip time.
+fn connections(run: &TripRun) -> Vec<(f64, f64)> {
+    let tr = &run.trace;
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    let mut start: Option<f64> = None;
+    for i in 0..tr.len() {
+        match (tr.slips[i], start) {
+            (true, None) => start = Some(tr.t_s[i]),
+            (false, Some(a)) => {
+                out.push((a / 3600.0, tr.t_s[i] / 3600.0));
+                start = None;
             }
-            if p.1 > chunk[hi].1 {
-                hi = i;
-            }
+            _ => {}
         }
-        let (a, b) = (lo.min(hi), lo.max(hi));
-        out.push(chunk[a]);
-        if b != a {
-            out.push(chunk[b]);
-        }
+    }
+    if let (Some(a), Some(b)) = (start, tr.t_s.last()) {
+        out.push((a / 3600.0, b / 3600.0));
     }
     out
 }
 
-fn range(values: impl Iterator<Item = f64>) -> Result<(f64, f64)> {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if !lo.is_finite() {
-        return Err(anyhow!("no finite value to plot"));
-    }
-    let pad = if hi > lo {
-        0.05 * (hi - lo)
-    } else {
-        lo.abs().max(1.0) * 0.05
-    };
-    Ok((lo - pad, hi + pad))
-}
-
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, c: &Chart) -> Result<()>
-where
-    DB::ErrorType: 'static,
-{
-    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("drawing failed: {err:?}");
-    root.fill(&WHITE).map_err(e)?;
-    let (x0, x1) = range(c.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)))?;
-    let (y0, y1) = range(c.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)))?;
-    // Room above the data for the legend.
-    let legend_rows = c.series.len() as f64;
-    let y1 = y1 + (y1 - y0) * (0.045 * legend_rows).min(0.6);
-    let title = FontDesc::new(FontFamily::SansSerif, 30.0, FontStyle::Bold).color(&BLACK);
-    let mut chart = ChartBuilder::on(&root)
-        .margin(14)
-        .caption(c.title, title)
-        .x_label_area_size(60)
-        .y_label_area_size(110)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc(c.x_label)
-        .y_desc(c.y_label)
-        .x_labels(12)
-        .y_labels(10)
-        .label_style(("sans-serif", 20).into_font())
-        .axis_desc_style(("sans-serif", 22).into_font())
-        .bold_line_style(BLACK.mix(0.12))
-        .light_line_style(BLACK.mix(0.04))
-        .max_light_lines(4)
-        .draw()
-        .map_err(e)?;
-    for s in &c.series {
-        let color = s.color;
-        let style = ShapeStyle::from(&color).stroke_width(2);
-        let pts = thin(&s.points);
-        let anno = match s.style {
-            Style::Line => chart
-                .draw_series(
-                    pts.windows(2)
-                        .map(|w| PathElement::new(vec![w[0], w[1]], style)),
-                )
-                .map_err(e)?,
-            Style::Dashed => chart
-                .draw_series(DashedLineSeries::new(pts.iter().copied(), 12, 7, style))
-                .map_err(e)?,
-            Style::Dots => chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                .map_err(e)?,
-        };
-        let st = s.style;
-        anno.label(s.label.as_str()).legend(move |(x, y)| {
-            let path: DynElement<DB, (i32, i32)> = match st {
-                Style::Dots => Circle::new((x + 19, y), 4, color.filled()).into_dyn(),
-                Style::Dashed => {
-                    DashedPathElement::new(vec![(x, y), (x + 38, y)], 9, 5, style).into_dyn()
-                }
-                Style::Line => PathElement::new(vec![(x, y), (x + 38, y)], style).into_dyn(),
-            };
-            path
-        });
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .margin(10)
-        .legend_area_size(48)
-        .label_font(("sans-serif", 20).into_font())
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .draw()
-        .map_err(e)?;
-    root.present().map_err(e)?;
-    Ok(())
-}
-
-fn write(dir: &Path, c: &Chart) -> Result<()> {
-    super::chart::register_fonts()?;
-    let png = dir.join(format!("{}.png", c.stem));
-    draw(
-        BitMapBackend::new(&png, (WIDTH, HEIGHT)).into_drawing_area(),
-        c,
-    )
-    .with_context(|| format!("cannot write {}", png.display()))?;
-    let svg = dir.join(format!("{}.svg", c.stem));
-    draw(
-        SVGBackend::new(&svg, (WIDTH, HEIGHT)).into_drawing_area(),
-        c,
-    )
-    .with_context(|| format!("cannot write {}", svg.display()))?;
-    Ok(())
-}
-
-/// The trip's four figures into `dir`.
-pub fn write_figures(dir: &Path, s: &Scenario, run: &TripRun) -> Result<()> {
+/// The trip's figures into `dir`; `stands` are the stands zoomed into (1-based).
+pub fn write_figures(dir: &Path, s: &Scenario, run: &TripRun, stands: &[Zoom]) -> Result<()> {
     let (d_lo, d_hi) = (
         run.plan.trip.from_m.min(run.plan.trip.to_m),
         run.plan.trip.from_m.max(run.plan.trip.to_m),
     );
     write(dir, &hook_load_chart(run))?;
+    write(dir, &schedule_chart(run))?;
     write(dir, &broomstick_chart(s, run, d_lo, d_hi))?;
     write(dir, &emw_chart(s, run, d_lo, d_hi))?;
-    write(dir, &trip_speed_chart(s, run, d_lo, d_hi)?)
+    write(dir, &trip_speed_chart(s, run, d_lo, d_hi)?)?;
+    for z in stands {
+        write(dir, &stand_chart(run, z)?)?;
+    }
+    Ok(())
 }
 
-/// A series of the figures.
-fn series(points: Vec<(f64, f64)>, label: &str, color: RGBColor, style: Style) -> Series {
-    Series {
-        points,
-        label: label.to_string(),
-        color,
-        style,
+/// A stand to zoom into and why it was chosen ("first", "worst: ...", "last", "asked").
+#[derive(Clone, Debug, PartialEq)]
+pub struct Zoom {
+    pub stand: usize,
+    pub why: String,
+}
+
+impl Zoom {
+    pub fn stem(&self) -> String {
+        format!("stand_{}", self.stand)
     }
 }
 
-const KN: f64 = 1e-3;
+/// The stands zoomed into by default: the first, the worst and the last. The worst is the
+/// stand of the least margin to pore pressure + trip margin (out) or of the largest
+/// excess over fracture - margin (in) when the window's edge is given, else the stand of
+/// the largest peak hook load (out) or least hook load (in).
+pub fn default_zooms(run: &TripRun) -> Vec<Zoom> {
+    let st = &run.stands;
+    let (Some(first), Some(last)) = (st.first(), st.last()) else {
+        return Vec::new();
+    };
+    let out = run.plan.trip.direction == TripDirection::Out;
+    let by = |key: &dyn Fn(&tripsim::study::trip::StandResult) -> Option<f64>, lowest: bool| {
+        st.iter()
+            .filter_map(|r| key(r).filter(|v| v.is_finite()).map(|v| (r.number, v)))
+            .reduce(|a, b| {
+                let better = if lowest { b.1 < a.1 } else { b.1 > a.1 };
+                if better {
+                    b
+                } else {
+                    a
+                }
+            })
+    };
+    let worst = if out {
+        by(&|r| r.min_pore_margin_pa, true)
+            .map(|w| (w.0, "worst: least margin to pore + trip margin"))
+            .or_else(|| by(&|r| Some(r.peak_hook_load_n), false).map(|w| (w.0, "worst: largest peak hook load")))
+    } else {
+        by(&|r| r.max_fracture_excess_pa, false)
+            .map(|w| (w.0, "worst: largest excess over fracture - trip margin"))
+            .or_else(|| by(&|r| Some(r.min_hook_load_n), true).map(|w| (w.0, "worst: least hook load")))
+    };
+    let mut zooms = vec![Zoom {
+        stand: first.number,
+        why: "first".into(),
+    }];
+    if let Some((n, why)) = worst {
+        match zooms.iter_mut().find(|z| z.stand == n) {
+            Some(z) => z.why = format!("{}, {why}", z.why),
+            None => zooms.push(Zoom {
+                stand: n,
+                why: why.into(),
+            }),
+        }
+    }
+    match zooms.iter_mut().find(|z| z.stand == last.number) {
+        Some(z) => z.why = format!("{}, last", z.why),
+        None => zooms.push(Zoom {
+            stand: last.number,
+            why: "last".into(),
+        }),
+    }
+    zooms
+}
 
-/// The true hook load and the weight indicator's reading over the whole trip.
-fn hook_load_chart(run: &TripRun) -> Chart<'static> {
+/// The true hook load and the weight indicator's reading over the whole trip, as the
+/// rig's chart recorder draws them: thin pens against clock time, the connections (the
+/// string in the slips) shaded, each stand's peak hook load (tracked at every solver
+/// step) marked.
+fn hook_load_chart(run: &TripRun) -> Plot<'static> {
     let tr = &run.trace;
-    let kn = KN;
+    let f = Kind::Force;
     let over_time = |values: &[f64]| -> Vec<(f64, f64)> {
         tr.t_s
             .iter()
             .zip(values)
-            .map(|(&t, &f)| (t / 3600.0, f * kn))
+            .map(|(&t, &v)| (t / 3600.0, f.of(v)))
             .collect()
     };
-    Chart {
-        stem: "hook_load",
-        title: "Hook load over the trip (in the slips the block alone)",
-        x_label: "trip time [h]",
-        y_label: "hook load [kN]",
-        series: vec![
-            series(
-                over_time(&tr.weight_indicator_n),
-                "weight indicator (dead line x n)",
-                ORANGE,
-                Style::Line,
-            ),
-            series(
-                over_time(&tr.hook_load_n),
-                "hook load (true)",
-                BLUE,
-                Style::Line,
-            ),
-        ],
+    let peaks: Vec<(f64, f64)> = run
+        .stands
+        .iter()
+        .map(|r| (r.peak_hook_load_time_s / 3600.0, f.of(r.peak_hook_load_n)))
+        .collect();
+    Plot {
+        stem: "hook_load".to_string(),
+        title: "Hook load over the trip, as the chart recorder draws it".to_string(),
+        x_label: "trip time [h:mm]".to_string(),
+        panels: vec![Panel {
+            y_label: f.label("hook load"),
+            series: vec![
+                series(
+                    over_time(&tr.weight_indicator_n),
+                    "weight indicator (dead line x n)",
+                    ORANGE,
+                    Style::Thin,
+                ),
+                series(over_time(&tr.hook_load_n), "hook load (true)", BLUE, Style::Thin),
+                series(
+                    peaks,
+                    "peak hook load of each stand (every solver step)",
+                    RED,
+                    Style::Dots,
+                ),
+            ],
+            depth_down: false,
+        }],
+        bands: connections(run),
+        band_label: "connection: the string in the slips (in the slips the hook carries the block alone)",
+        clock_hours: true,
+        x_range: None,
+        size: (1800, 800),
     }
+}
+
+/// The trip schedule: bit depth (down) against clock time, the connections shaded.
+fn schedule_chart(run: &TripRun) -> Plot<'static> {
+    let tr = &run.trace;
+    let depth: Vec<(f64, f64)> = (0..tr.len())
+        .map(|i| (tr.t_s[i] / 3600.0, Kind::Length.of(tr.bit_depth_m[i])))
+        .collect();
+    Plot {
+        stem: "trip_schedule".to_string(),
+        title: format!(
+            "Trip schedule: bit depth against clock time ({} stands)",
+            run.stands.len()
+        ),
+        x_label: "trip time [h:mm]".to_string(),
+        panels: vec![Panel {
+            y_label: Kind::Length.label("bit depth, measured"),
+            series: vec![series(depth, "bit depth", BLUE, Style::Line)],
+            depth_down: true,
+        }],
+        bands: connections(run),
+        band_label: "connection: the string in the slips",
+        clock_hours: true,
+        x_range: None,
+        size: (1800, 800),
+    }
+}
+
+/// One stand's zoom: hook load, block and bit speed, and the pressure change and pressure
+/// at the bit, against time from the stand's take-up.
+fn stand_chart(run: &TripRun, z: &Zoom) -> Result<Plot<'static>> {
+    let tr = &run.trace;
+    let rows: Vec<usize> = (0..tr.len())
+        .filter(|&i| tr.stand[i] as usize == z.stand)
+        .collect();
+    let (Some(&first), Some(&last)) = (rows.first(), rows.last()) else {
+        return Err(anyhow!("stand {} has no trace rows", z.stand));
+    };
+    let t0 = tr.t_s[first];
+    let of = |k: Kind, v: &[f64]| -> Vec<(f64, f64)> {
+        rows.iter().map(|&i| (tr.t_s[i] - t0, k.of(v[i]))).collect()
+    };
+    let r = run
+        .stands
+        .iter()
+        .find(|r| r.number == z.stand)
+        .ok_or_else(|| anyhow!("no stand {}", z.stand))?;
+    let f = Kind::Force;
+    let peak = vec![(r.peak_hook_load_time_s - t0, f.of(r.peak_hook_load_n))];
+    let p = Kind::Pressure;
+    let pu = p.unit();
+    let mut bands: Vec<(f64, f64)> = Vec::new();
+    let mut start: Option<f64> = None;
+    for &i in &rows {
+        let t = tr.t_s[i] - t0;
+        match (tr.slips[i], start) {
+            (true, None) => start = Some(t),
+            (false, Some(a)) => {
+                bands.push((a, t));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(a) = start {
+        bands.push((a, tr.t_s[last] - t0));
+    }
+    Ok(Plot {
+        stem: z.stem(),
+        title: format!(
+            "Stand {} ({}): bit {} -> {}",
+            z.stand,
+            z.why,
+            Kind::Length.show(r.bit_start_m),
+            Kind::Length.show(r.bit_end_m)
+        ),
+        x_label: "time from the stand's take-up [s]".to_string(),
+        panels: vec![
+            Panel {
+                y_label: f.label("hook load"),
+                series: vec![
+                    series(
+                        of(f, &tr.weight_indicator_n),
+                        "weight indicator (dead line x n)",
+                        ORANGE,
+                        Style::Line,
+                    ),
+                    series(of(f, &tr.hook_load_n), "hook load (true)", BLUE, Style::Line),
+                    series(peak, "peak hook load (every solver step)", RED, Style::Dots),
+                ],
+                depth_down: false,
+            },
+            Panel {
+                y_label: Kind::Speed.label("speed, up positive"),
+                series: vec![
+                    series(
+                        of(Kind::Speed, &tr.top_speed_m_s),
+                        "block (top of the string)",
+                        GREEN,
+                        Style::Line,
+                    ),
+                    series(of(Kind::Speed, &tr.bit_speed_m_s), "bit", PURPLE, Style::Line),
+                ],
+                depth_down: false,
+            },
+            Panel {
+                y_label: format!("pressure change at the bit [{pu}]"),
+                series: vec![series(
+                    of(p, &tr.pressure_change_pa),
+                    "swab (-) / surge (+) at the bit",
+                    RED,
+                    Style::Line,
+                )],
+                depth_down: false,
+            },
+            Panel {
+                y_label: format!("pressure at the bit [{pu}]"),
+                series: vec![series(
+                    of(p, &tr.bottom_hole_pressure_pa),
+                    "bottom-hole pressure",
+                    BLUE,
+                    Style::Line,
+                )],
+                depth_down: false,
+            },
+        ],
+        bands,
+        band_label: "in the slips",
+        clock_hours: false,
+        x_range: None,
+        size: (1500, 1300),
+    })
 }
 
 /// The cruise speed of the stand whose bit depths are nearest `depth_m`, m/s.
@@ -270,9 +364,10 @@ fn cruise_speed_near(run: &TripRun, depth_m: f64) -> f64 {
 /// pick-up and slack-off lines for three friction factors with the mud's steady drag at
 /// the cruise speed of the stand at each depth ([`steady_mud_drag_n`]), and the
 /// scenario's friction factor without it.
-fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<'static> {
+fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Plot<'static> {
     let tr = &run.trace;
-    let kn = KN;
+    // SI here; converted to the chosen units, depth down, at the end.
+    let kn = 1.0;
     let moving: Vec<(f64, f64)> = (0..tr.len())
         .filter(|&i| !tr.slips[i])
         .map(|i| (tr.bit_depth_m[i], tr.hook_load_n[i] * kn))
@@ -373,17 +468,16 @@ fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<
         ORANGE,
         Style::Dashed,
     ));
-    Chart {
-        stem: "broomstick",
-        title: "Hook load (true) against bit depth, pick-up and slack-off lines",
-        x_label: "bit depth [m]",
-        y_label: "hook load [kN]",
-        series: broom,
-    }
+    depth_plot(
+        "broomstick",
+        "Hook load (true) against bit depth, pick-up and slack-off lines",
+        Kind::Force.label("hook load"),
+        depth_down(broom, Kind::Force),
+    )
 }
 
 /// EMW at the bit against bit depth, inside the window.
-fn emw_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<'static> {
+fn emw_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Plot<'static> {
     let tr = &run.trace;
     let emw: Vec<(f64, f64)> = (0..tr.len())
         .map(|i| (tr.bit_depth_m[i], tr.emw_kg_m3[i]))
@@ -462,17 +556,16 @@ fn emw_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<'static
         GREY,
         Style::Dashed,
     ));
-    Chart {
-        stem: "emw",
-        title: "EMW at the bit against bit depth; the window over the open hole",
-        x_label: "bit depth [m]",
-        y_label: "EMW [kg/m3]",
-        series: window,
-    }
+    depth_plot(
+        "emw",
+        "EMW at the bit against bit depth; the window over the open hole",
+        Kind::Density.label("EMW"),
+        depth_down(window, Kind::Density),
+    )
 }
 
 /// Trip speed against bit depth with the envelope.
-fn trip_speed_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Result<Chart<'static>> {
+fn trip_speed_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Result<Plot<'static>> {
     let tr = &run.trace;
     let well = &s.well;
     let sign = run.plan.trip.direction.sign();
@@ -528,11 +621,10 @@ fn trip_speed_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Result
             Style::Dashed,
         ));
     }
-    Ok(Chart {
-        stem: "trip_speed",
-        title: "Trip speed against bit depth",
-        x_label: "bit depth [m]",
-        y_label: "speed [m/s]",
-        series: sp,
-    })
+    Ok(depth_plot(
+        "trip_speed",
+        "Trip speed against bit depth",
+        Kind::Speed.label("speed"),
+        depth_down(sp, Kind::Speed),
+    ))
 }
