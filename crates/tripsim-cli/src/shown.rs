@@ -89,7 +89,6 @@ pub enum Kind {
     Speed,
     Pressure,
     Density,
-    Volume,
 }
 
 impl Kind {
@@ -107,8 +106,6 @@ impl Kind {
             (Kind::Pressure, true) => ("psi", si("x_Pa")),
             (Kind::Density, false) => ("kg/m3", 1.0),
             (Kind::Density, true) => ("ppg", si("x_kg_m3")),
-            (Kind::Volume, false) => ("m3", 1.0),
-            (Kind::Volume, true) => ("bbl", si("x_m3")),
         }
     }
 
@@ -122,19 +119,12 @@ impl Kind {
         si / self.unit_factor().1
     }
 
-    /// The SI values in the display unit.
-    pub fn all(self, si: &[f64]) -> Vec<f64> {
-        let f = self.unit_factor().1;
-        si.iter().map(|v| v / f).collect()
-    }
-
     /// Decimals that show a value of this kind to the rig's resolution.
     fn decimals(self) -> usize {
         match (self, field()) {
             (Kind::Speed, false) => 3,
             (Kind::Speed, true) => 0,
             (Kind::Density, true) => 2,
-            (Kind::Volume, _) => 2,
             _ => 1,
         }
     }

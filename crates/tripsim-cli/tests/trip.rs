@@ -8,7 +8,13 @@ use std::path::Path;
 
 const TRIP_OUT: &str = include_str!("../../../examples/trip-out-4500m.toml");
 const TRIP_IN: &str = include_str!("../../../examples/trip-in-4500m.toml");
-const FIGURES: [&str; 4] = ["hook_load", "broomstick", "emw", "trip_speed"];
+const FIGURES: [&str; 5] = [
+    "hook_load",
+    "trip_schedule",
+    "broomstick",
+    "emw",
+    "trip_speed",
+];
 
 /// Refused: non-zero exit, the key in the message, nothing written.
 fn refused(dir: &Path, args: &[&str], key: &str) {

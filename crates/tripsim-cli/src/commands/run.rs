@@ -45,7 +45,7 @@ pub(crate) fn run(
         ""
     };
     let files = format!(
-        "{trace_files}, summary.json, displacement, velocity, acceleration, tension, pressure{window} .png/.svg"
+        "{trace_files}, summary.json, displacement, velocity, acceleration, tension, hook_load, pressure{window} .png/.svg"
     );
     let run = tripsim::study::run::run_with_progress(&scenario, &mut |f| bar.update(f))
         .map_err(|e| anyhow::anyhow!("simulation of {name} failed: {e}"))?;

@@ -160,7 +160,7 @@ where
     let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("drawing failed: {err:?}");
     root.fill(&WHITE).map_err(e)?;
     let title = FontDesc::new(FontFamily::SansSerif, 28.0, FontStyle::Bold).color(&BLACK);
-    let body = root.titled(&p.title, title).map_err(e)?;
+    let body = root.margin(10, 0, 0, 0).titled(&p.title, title).map_err(e)?;
     let (w, _) = body.dim_in_pixel();
     let (data, legend) = body.split_horizontally(w.saturating_sub(LEGEND_W));
     let (x0, x1) = match p.x_range {
@@ -177,10 +177,19 @@ where
     let legends = legend.split_evenly((n, 1));
     for (k, (area, pa)) in panels.iter().zip(&p.panels).enumerate() {
         let last = k + 1 == n;
-        let (y0, y1) = range(
+        let (mut y0, y1) = range(
             pa.series.iter().flat_map(|s| s.points.iter().map(|q| q.1)),
             0.05,
         )?;
+        // A depth axis starts at the surface when the data do not go above it.
+        let shallowest = pa
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|q| q.1))
+            .fold(f64::INFINITY, f64::min);
+        if pa.depth_down && shallowest >= 0.0 {
+            y0 = y0.max(0.0);
+        }
         // Depth down: the vertical coordinate is -depth, labelled as the depth.
         let (c0, c1) = if pa.depth_down { (-y1, -y0) } else { (y0, y1) };
         let mut chart = ChartBuilder::on(area)
@@ -254,6 +263,7 @@ where
         let mut entries: Vec<(Option<(RGBColor, Style)>, &str)> = pa
             .series
             .iter()
+            .filter(|s| !s.label.is_empty())
             .map(|s| (Some((s.color, s.style)), s.label.as_str()))
             .collect();
         if !p.bands.is_empty() && k == 0 {
@@ -306,17 +316,15 @@ fn draw_legend<DB: DrawingBackend>(
             }
             None => area.draw(&Rectangle::new([(x0, y - 7), (x1, y + 7)], BAND.filled()))?,
         }
-        for (i, line) in wrap(text).iter().enumerate() {
+        let lines = wrap(text);
+        for (i, line) in lines.iter().enumerate() {
             area.draw(&Text::new(
                 line.clone(),
                 (x1 + 8, y - 9 + 20 * i as i32),
                 font.clone(),
             ))?;
-            if i > 0 {
-                y += 20;
-            }
         }
-        y += 26;
+        y += 26 + 20 * (lines.len().max(1) as i32 - 1);
     }
     Ok(())
 }

@@ -32,11 +32,12 @@ pub fn json(text: &str) -> serde_json::Value {
 
 pub const EXAMPLE: &str = include_str!("../../../../examples/paper-4500m.toml");
 
-pub const FIGURES: [&str; 6] = [
+pub const FIGURES: [&str; 7] = [
     "displacement",
     "velocity",
     "acceleration",
     "tension",
+    "hook_load",
     "pressure",
     "window_margin",
 ];
