@@ -67,7 +67,9 @@ fn run_reports_the_window_over_the_open_hole() {
             .lines()
             .find(|l| l.contains("largest fracture excess (open hole)"))
             .unwrap();
-        assert!(row.contains(&format!("{:.1} kPa", excess / 1e3)), "{row}");
+        // Pressures from 10 MPa on print in MPa (and psi): the excess is -12.94 MPa.
+        let mpa = format!("{:.2} MPa ({:.1} psi)", excess / 1e6, excess / 6894.757);
+        assert!(row.contains(&mpa), "{row} lacks {mpa}");
         assert!(
             stdout
                 .lines()

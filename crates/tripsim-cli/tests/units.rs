@@ -28,11 +28,10 @@ fn table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 }
 
 fn value(t: &(Vec<String>, Vec<Vec<String>>), column: &str, row: usize) -> f64 {
-    let i = t
-        .0
-        .iter()
-        .position(|c| c == column)
-        .unwrap_or_else(|| panic!("no column {column} in {:?}", t.0));
+    let i =
+        t.0.iter()
+            .position(|c| c == column)
+            .unwrap_or_else(|| panic!("no column {column} in {:?}", t.0));
     t.1[row][i].parse().unwrap()
 }
 
@@ -53,7 +52,10 @@ fn field_units_name_the_columns_and_convert_the_values() {
     std::fs::write(d.join("out.toml"), TRIP_OUT).unwrap();
     let base = ["trip", "out.toml", "--set", "trip.to=4472 m"];
     let si = ok(d, &[&base[..], &["--out", "si"]].concat());
-    let field = ok(d, &[&base[..], &["--out", "field", "--units", "field"]].concat());
+    let field = ok(
+        d,
+        &[&base[..], &["--out", "field", "--units", "field"]].concat(),
+    );
     assert!(si.contains("kN") && !si.contains("klbf"), "{si}");
     for unit in ["klbf", " ft ", "ft MD", "psi (", "ppg"] {
         assert!(field.contains(unit), "{unit} not in: {field}");
@@ -93,7 +95,11 @@ fn field_units_name_the_columns_and_convert_the_values() {
         "least EMW",
     );
     // The bit starts on bottom: 4500 m / 0.3048 = 14 763.779 527 559 055 ft.
-    close(value(&f, "bit_start_ft", 0), 14_763.779_527_559_055, "bit start");
+    close(
+        value(&f, "bit_start_ft", 0),
+        14_763.779_527_559_055,
+        "bit start",
+    );
     close(
         value(&f, "cruise_speed_ft_min", 0) * FT_M / 60.0,
         value(&s, "cruise_speed_m_s", 0),
@@ -135,7 +141,10 @@ fn output_units_in_the_scenario_and_the_flag_wins() {
     let stdout = ok(d, &[&env[..], &["--out", "a"]].concat());
     assert!(stdout.contains("bit depth [ft]"), "{stdout}");
     let (header, _) = table(&d.join("a/envelope.csv"));
-    assert_eq!(&header[..3], ["bit_depth_ft", "tvd_ft", "swab_allowance_psi"]);
+    assert_eq!(
+        &header[..3],
+        ["bit_depth_ft", "tvd_ft", "swab_allowance_psi"]
+    );
     ok(d, &[&env[..], &["--out", "b", "--units", "si"]].concat());
     let (header, _) = table(&d.join("b/envelope.csv"));
     assert_eq!(&header[..3], ["bit_depth_m", "tvd_m", "swab_allowance_Pa"]);
@@ -145,13 +154,14 @@ fn output_units_in_the_scenario_and_the_flag_wins() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(
-        err.contains(
-            "output.units: unknown unit system \"metric\"; expected \"si\" or \"field\""
-        ),
+        err.contains("output.units: unknown unit system \"metric\"; expected \"si\" or \"field\""),
         "{err}"
     );
     assert!(!d.join("c").exists());
-    let o = tripsim(d, &["envelope", "f.toml", "--units", "metric", "--out", "c"]);
+    let o = tripsim(
+        d,
+        &["envelope", "f.toml", "--units", "metric", "--out", "c"],
+    );
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success() && err.contains("--units"), "{err}");
     assert!(!d.join("c").exists());
@@ -190,13 +200,23 @@ fn implausible_bare_numbers_warn_with_the_unit_meant() {
     );
     // Plausible values say nothing.
     let o = tripsim(d, &["check", "--set", "mud.density=1260"]);
-    assert!(o.stderr.is_empty(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     // Invalid as well: the error carries the hint.
     let o = tripsim(d, &["check", "--set", "mud.density=-11"]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(err.contains("mud.density: mud density must be positive"), "{err}");
-    assert!(err.contains("note: mud.density = -11 kg/m3 is implausible"), "{err}");
+    assert!(
+        err.contains("mud.density: mud density must be positive"),
+        "{err}"
+    );
+    assert!(
+        err.contains("note: mud.density = -11 kg/m3 is implausible"),
+        "{err}"
+    );
 }
 
 /// `--stands` draws a zoom of each stand asked for; by default the first, the worst and
@@ -223,14 +243,23 @@ fn stand_zooms_and_bad_stand_lists() {
     for (list, why) in [
         ("0-1", "--stands 0-1: stands are numbered from 1"),
         ("2-1", "--stands 2-1: the range 2-1 runs backwards"),
-        ("3", "--stands 3: the trip has 2 stands; stand 3 is past the last"),
-        ("one", "--stands one: \"one\" is not a stand number or a range of them"),
+        (
+            "3",
+            "--stands 3: the trip has 2 stands; stand 3 is past the last",
+        ),
+        (
+            "one",
+            "--stands one: \"one\" is not a stand number or a range of them",
+        ),
     ] {
         let o = tripsim(d, &[&base[..], &["--out", "c", "--stands", list]].concat());
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(1), "{list}: {err}");
         assert!(err.contains(why), "{list}: {err}");
-        assert!(!err.contains("tripping"), "{list}: ran before refusing: {err}");
+        assert!(
+            !err.contains("tripping"),
+            "{list}: ran before refusing: {err}"
+        );
         assert!(!d.join("c").exists(), "{list}: wrote an output");
     }
 }

@@ -491,7 +491,11 @@ impl std::str::FromStr for UnitSystem {
 /// lbf ft 1.355 818 N m, cP 1e-3 Pa s, hp 745.6999 W.
 pub const FIELD_SUFFIXES: [(&str, &str, f64); 16] = [
     ("torque_N_m", "torque_klbf_ft", 1e3 * POUND_FORCE_N * FOOT_M),
-    ("gel_strength_Pa", "gel_strength_lbf_100ft2", LBF_PER_100FT2_PA),
+    (
+        "gel_strength_Pa",
+        "gel_strength_lbf_100ft2",
+        LBF_PER_100FT2_PA,
+    ),
     ("_N_s_m", "_lbf_s_ft", POUND_FORCE_N / FOOT_M),
     ("_kg_m3", "_ppg", PPG_KG_M3),
     ("_m_s2", "_ft_s2", FOOT_M),

@@ -26,7 +26,9 @@ pub fn trip(
              (see examples/trip-out-4500m.toml)"
         );
     };
-    let asked = stands.map(|text| parse_stands(text, t.stands)).transpose()?;
+    let asked = stands
+        .map(|text| parse_stands(text, t.stands))
+        .transpose()?;
     let out = &Target::new(
         &input.out_folder(out, "out-trip"),
         input.scenario.as_deref(),

@@ -160,7 +160,10 @@ where
     let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("drawing failed: {err:?}");
     root.fill(&WHITE).map_err(e)?;
     let title = FontDesc::new(FontFamily::SansSerif, 28.0, FontStyle::Bold).color(&BLACK);
-    let body = root.margin(10, 0, 0, 0).titled(&p.title, title).map_err(e)?;
+    let body = root
+        .margin(10, 0, 0, 0)
+        .titled(&p.title, title)
+        .map_err(e)?;
     let (w, _) = body.dim_in_pixel();
     let (data, legend) = body.split_horizontally(w.saturating_sub(LEGEND_W));
     let (x0, x1) = match p.x_range {
@@ -301,11 +304,8 @@ fn draw_legend<DB: DrawingBackend>(
         let (x0, x1) = (8, 48);
         match sample {
             Some((color, style)) => {
-                let st = ShapeStyle::from(color).stroke_width(if *style == Style::Thin {
-                    1
-                } else {
-                    2
-                });
+                let st =
+                    ShapeStyle::from(color).stroke_width(if *style == Style::Thin { 1 } else { 2 });
                 match style {
                     Style::Dots => area.draw(&Circle::new((28, y), 4, color.filled()))?,
                     Style::Dashed => {
@@ -348,7 +348,10 @@ mod tests {
     #[test]
     fn legend_lines_wrap_at_spaces() {
         let lines = wrap("weight indicator (dead line x n) at cruise, per stand");
-        assert_eq!(lines, ["weight indicator (dead line x n) at", "cruise, per stand"]);
+        assert_eq!(
+            lines,
+            ["weight indicator (dead line x n) at", "cruise, per stand"]
+        );
         assert!(wrap("").is_empty());
     }
 

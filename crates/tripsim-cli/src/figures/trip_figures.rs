@@ -132,11 +132,16 @@ pub fn default_zooms(run: &TripRun) -> Vec<Zoom> {
     let worst = if out {
         by(&|r| r.min_pore_margin_pa, true)
             .map(|w| (w.0, "worst: least margin to pore + trip margin"))
-            .or_else(|| by(&|r| Some(r.peak_hook_load_n), false).map(|w| (w.0, "worst: largest peak hook load")))
+            .or_else(|| {
+                by(&|r| Some(r.peak_hook_load_n), false)
+                    .map(|w| (w.0, "worst: largest peak hook load"))
+            })
     } else {
         by(&|r| r.max_fracture_excess_pa, false)
             .map(|w| (w.0, "worst: largest excess over fracture - trip margin"))
-            .or_else(|| by(&|r| Some(r.min_hook_load_n), true).map(|w| (w.0, "worst: least hook load")))
+            .or_else(|| {
+                by(&|r| Some(r.min_hook_load_n), true).map(|w| (w.0, "worst: least hook load"))
+            })
     };
     let mut zooms = vec![Zoom {
         stand: first.number,
@@ -193,7 +198,12 @@ fn hook_load_chart(run: &TripRun) -> Plot<'static> {
                     ORANGE,
                     Style::Thin,
                 ),
-                series(over_time(&tr.hook_load_n), "hook load (true)", BLUE, Style::Thin),
+                series(
+                    over_time(&tr.hook_load_n),
+                    "hook load (true)",
+                    BLUE,
+                    Style::Thin,
+                ),
                 series(
                     peaks,
                     "peak hook load of each stand (every solver step)",
@@ -204,7 +214,8 @@ fn hook_load_chart(run: &TripRun) -> Plot<'static> {
             depth_down: false,
         }],
         bands: connections(run),
-        band_label: "connection: the string in the slips (in the slips the hook carries the block alone)",
+        band_label:
+            "connection: the string in the slips (in the slips the hook carries the block alone)",
         clock_hours: true,
         x_range: None,
         size: (1800, 800),
@@ -296,7 +307,12 @@ fn stand_chart(run: &TripRun, z: &Zoom) -> Result<Plot<'static>> {
                         ORANGE,
                         Style::Line,
                     ),
-                    series(of(f, &tr.hook_load_n), "hook load (true)", BLUE, Style::Line),
+                    series(
+                        of(f, &tr.hook_load_n),
+                        "hook load (true)",
+                        BLUE,
+                        Style::Line,
+                    ),
                     series(peak, "peak hook load (every solver step)", RED, Style::Dots),
                 ],
                 depth_down: false,
@@ -310,7 +326,12 @@ fn stand_chart(run: &TripRun, z: &Zoom) -> Result<Plot<'static>> {
                         GREEN,
                         Style::Line,
                     ),
-                    series(of(Kind::Speed, &tr.bit_speed_m_s), "bit", PURPLE, Style::Line),
+                    series(
+                        of(Kind::Speed, &tr.bit_speed_m_s),
+                        "bit",
+                        PURPLE,
+                        Style::Line,
+                    ),
                 ],
                 depth_down: false,
             },

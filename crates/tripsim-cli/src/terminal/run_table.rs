@@ -14,7 +14,11 @@ pub fn summary_table(name: &str, m: &Summary, elapsed: Duration, simulated_s: f6
     row(
         &mut s,
         "static stretch",
-        format!("{:.4} {}", Kind::Length.of(m.static_stretch_m), Kind::Length.unit()),
+        format!(
+            "{:.4} {}",
+            Kind::Length.of(m.static_stretch_m),
+            Kind::Length.unit()
+        ),
     );
     row(
         &mut s,

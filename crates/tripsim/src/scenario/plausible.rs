@@ -249,6 +249,8 @@ mod tests {
         assert_eq!(f[0].meant.map(|m| m.0), Some("GPa"));
         let f = found("[mud]\ndensity = 1e6\n");
         assert_eq!(f[0].meant, None);
-        assert!(f[0].message(true).ends_with("a bare number is in kg/m3: write the value with its unit"));
+        assert!(f[0]
+            .message(true)
+            .ends_with("a bare number is in kg/m3: write the value with its unit"));
     }
 }

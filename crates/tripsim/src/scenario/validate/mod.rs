@@ -70,9 +70,7 @@ pub(super) fn validate(raw: &RawScenario) -> Result<ScenarioFile, ScenarioError>
 
 /// `[output] units`: the unit system of what the commands print and write, "si" or
 /// "field" (the command line reads it; the model does not).
-pub fn output_units(
-    raw: &RawScenario,
-) -> Result<Option<crate::units::UnitSystem>, ScenarioError> {
+pub fn output_units(raw: &RawScenario) -> Result<Option<crate::units::UnitSystem>, ScenarioError> {
     match raw.output.as_ref().and_then(|o| o.units.as_deref()) {
         None => Ok(None),
         Some(text) => text
