@@ -9,11 +9,13 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-/// The folders below `commands/`, and what each may use of the other two (module paths).
-const LOWER: [(&str, &[&str]); 3] = [
-    ("write", &[]),
-    ("figures", &[]),
-    ("terminal", &["figures::tornado"]),
+/// The folders below `commands/`, and what each may use of the other two (module paths);
+/// `shown` (the unit system of the outputs) is below all three and uses none of them.
+const LOWER: [(&str, &[&str]); 4] = [
+    ("write", &["shown"]),
+    ("figures", &["shown"]),
+    ("terminal", &["figures::tornado", "shown"]),
+    ("shown", &[]),
 ];
 
 /// A source file: its module path (`["commands", "run"]`; `[]` for main.rs) and its code.

@@ -10,6 +10,15 @@ fn run_writes_every_output_file() {
     let dir = tempfile::tempdir().unwrap();
     let stdout = ok(dir.path(), &["run", "--out", "out"]);
     assert!(stdout.contains("BHA breakaway"), "{stdout}");
+    // Every pressure of the table in kPa or MPa and psi.
+    for label in [
+        "max swab pressure",
+        "bottom-hole pressure min / max",
+        "max surge pressure",
+    ] {
+        let row = stdout.lines().find(|l| l.contains(label)).unwrap();
+        assert!(row.contains("Pa (") && row.contains(" psi)"), "{row}");
+    }
     let out = dir.path().join("out");
     assert_eq!(listing(dir.path()), ["out"]);
     assert_eq!(listing(&out), output_files());

@@ -1,5 +1,6 @@
 //! What goes to the terminal: each command's table, the progress line, standard output.
-//! May use `figures/tornado` (its outputs are the rows of the sweep's effects table), nothing else.
+//! May use `figures/tornado` (its outputs are the rows of the sweep's effects table) and
+//! `crate::shown` (the unit system of the outputs), nothing else.
 
 #[macro_use]
 pub(crate) mod stdout;

@@ -1,5 +1,5 @@
 //! What goes to disk: CSV, JSON, Parquet, the output folder (temporary place, move, manifest).
-//! May use no other folder of the crate.
+//! May use no other folder of the crate; `crate::shown` gives the unit system of the outputs.
 
 pub(crate) mod csv;
 pub(crate) mod folder;
