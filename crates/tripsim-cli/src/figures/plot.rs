@@ -145,12 +145,17 @@ fn wrap(text: &str) -> Vec<String> {
     lines
 }
 
-/// "h:mm" of a time in hours.
+/// "h:mm" of a time in hours, "h:mm:ss" when it is not a whole minute (a tick is labelled
+/// with its own time, never a rounded one).
 fn clock(h: f64) -> String {
-    let minutes = (h * 60.0).round() as i64;
-    let sign = if minutes < 0 { "-" } else { "" };
-    let m = minutes.abs();
-    format!("{sign}{}:{:02}", m / 60, m % 60)
+    let seconds = (h * 3600.0).round() as i64;
+    let sign = if seconds < 0 { "-" } else { "" };
+    let s = seconds.abs();
+    if s % 60 == 0 {
+        format!("{sign}{}:{:02}", s / 3600, s / 60 % 60)
+    } else {
+        format!("{sign}{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
+    }
 }
 
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, p: &Plot) -> Result<()>
@@ -359,6 +364,9 @@ mod tests {
     fn clock_time_of_hours() {
         assert_eq!(clock(0.0), "0:00");
         assert_eq!(clock(1.5), "1:30");
-        assert_eq!(clock(10.0 + 59.6 / 60.0), "11:00");
+        assert_eq!(clock(10.0 + 59.6 / 60.0), "10:59:36");
+        // A tick 0.02 h apart is 72 s: labelled as such, not as 0:01.
+        assert_eq!(clock(0.02), "0:01:12");
+        assert_eq!(clock(0.5), "0:30");
     }
 }
