@@ -57,6 +57,14 @@ pub(crate) fn write_trace(path: &Path, sim: &Simulation) -> Result<()> {
         rec.push(flag(tr.top_stuck[i]).into());
         rec.push(flag(tr.bha_stuck[i]).into());
         rec.push(flag(tr.gel_broken[i]).into());
+        // The transient mud model's columns: empty without it (NaN).
+        for v in [
+            tr.shoe_pressure_pa[i],
+            tr.hole_bottom_pressure_pa[i],
+            tr.flowline_flow_m3_s[i],
+        ] {
+            rec.push(if v.is_nan() { String::new() } else { number(v) });
+        }
         w.write_record(&rec)?;
     }
     w.flush()?;

@@ -36,10 +36,23 @@ pub(crate) fn write_trace(path: &Path, tr: &TripTrace) -> Result<()> {
             number(tr.bottom_hole_pressure_pa[i]),
             number(tr.emw_kg_m3[i]),
             number(tr.level_drop_m[i]),
+            blank_nan(tr.shoe_pressure_pa[i]),
+            blank_nan(tr.hole_bottom_pressure_pa[i]),
+            blank_nan(tr.flowline_flow_m3_s[i]),
         ])?;
     }
     w.flush()?;
     Ok(())
+}
+
+/// A number, empty for NaN (a value the run does not have: the transient mud model's
+/// columns without it).
+fn blank_nan(v: f64) -> String {
+    if v.is_nan() {
+        String::new()
+    } else {
+        number(v)
+    }
 }
 
 /// The trip trace as Parquet columns, named as trace.csv's, with the SI unit of each in

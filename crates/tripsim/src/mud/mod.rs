@@ -13,6 +13,7 @@ pub mod swab;
 pub mod transient;
 pub mod wellbore;
 pub mod window;
+pub mod window_cells;
 
 use crate::mud::rheology::{FannReadings, FlowModel, Rheology};
 use crate::well::geometry::PipeEnd;

@@ -394,6 +394,13 @@ impl WindowTracker {
             ..AnnulusState::at_rest(self.bit_depth_m - bit_up_m, self.gradient_pa_m)
         };
         let m = self.window.margins(&self.share, &st);
+        self.take(t_s, m);
+    }
+
+    /// Take the margins `m` of the instant at `t_s`, however they were found (the share
+    /// above, or the transient model's cells: [`crate::mud::window_cells`]).
+    #[inline]
+    pub fn take(&mut self, t_s: f64, m: Margins) {
         let keep = |slot: &mut Option<TimedCritical>, c: Option<Critical>| {
             if let Some(c) = c {
                 if slot.is_none_or(|k| c.margin_pa < k.critical.margin_pa) {

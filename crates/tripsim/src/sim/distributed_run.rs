@@ -169,6 +169,7 @@ fn assemble(
         element_force_n: rec.element_force_n,
         force_min_n: rec.force_min_n,
         force_max_n: rec.force_max_n,
+        annulus: rec.annulus,
     }
 }
 

@@ -1,6 +1,7 @@
 //! Stepping a model in time and what a run records: simulators, recorders, results.
 //! May use: `units`, `numerics`, `well`, `mud`, `rig`, `string`, `model`.
 
+pub mod annulus_map;
 pub mod distributed_run;
 pub mod event_driven;
 pub mod explicit;

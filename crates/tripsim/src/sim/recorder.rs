@@ -45,6 +45,12 @@ pub struct Instant {
     pub bit_stuck: bool,
     pub bit_gel_broken: bool,
     pub command_m: f64,
+    /// The annulus pressure at the casing shoe and at the hole bottom, Pa gauge, and the
+    /// annulus's flow out of the well at the surface (the flowline to the trip tank,
+    /// m3/s): the transient mud model's (`mud.transient`), NaN without it.
+    pub shoe_pressure_pa: f64,
+    pub hole_bottom_pressure_pa: f64,
+    pub flowline_flow_m3_s: f64,
     /// The contacts' forces, where the simulator has them at the instant (the two-mass
     /// simulator); the distributed one gives them for its current instant by
     /// [`Simulator::contact_totals_n`](crate::sim::explicit::Simulator::contact_totals_n) (a scan over the nodes, for output rows only).
@@ -166,9 +172,21 @@ impl Default for Extremes {
 pub(crate) const METRICS: usize = 15;
 
 impl Extremes {
-    /// Take one instant: every extreme it exceeds is set to its value and time.
+    /// Take one instant: every extreme it exceeds is set to its value and time, the
+    /// window's margins from the bit's pressure change spread by the share.
     #[inline]
     pub fn update(&mut self, i: &Instant) {
+        self.update_scalars(i);
+        if let Some(w) = &mut self.window {
+            let p = i.friction_pressure_pa + i.inertial_pressure_pa;
+            w.update(i.t_s, i.y_m, p);
+        }
+    }
+
+    /// [`Self::update`] but for the window (which the caller takes from elsewhere: the
+    /// transient model's cells).
+    #[inline]
+    pub fn update_scalars(&mut self, i: &Instant) {
         let t = i.t_s;
         self.peak_hook_load.max(i.hook_load_n, t);
         self.min_hook_load.min(i.hook_load_n, t);
@@ -190,9 +208,6 @@ impl Extremes {
         self.peak_tension_top.max(i.tension_top_n, t);
         self.peak_tension_bottom.max(i.tension_bottom_n, t);
         self.min_tension_bottom.min(i.tension_bottom_n, t);
-        if let Some(w) = &mut self.window {
-            w.update(t, i.y_m, p);
-        }
     }
 
     /// The extremes so far, each oriented so that larger is more extreme, in the order of
@@ -317,6 +332,9 @@ pub(crate) fn push_row(tr: &mut Trace, i: &Instant, c: &ContactForces) {
     tr.equivalent_mud_weight_kg_m3
         .push(i.equivalent_mud_weight_kg_m3);
     tr.block_command_m.push(i.command_m);
+    tr.shoe_pressure_pa.push(i.shoe_pressure_pa);
+    tr.hole_bottom_pressure_pa.push(i.hole_bottom_pressure_pa);
+    tr.flowline_flow_m3_s.push(i.flowline_flow_m3_s);
     tr.top_stuck.push(i.top_stuck);
     tr.bha_stuck.push(i.bit_stuck);
     tr.gel_broken.push(i.bit_gel_broken);

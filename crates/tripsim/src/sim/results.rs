@@ -87,6 +87,11 @@ pub struct Trace {
     pub equivalent_mud_weight_kg_m3: Vec<f64>,
     /// Commanded block travel (zero under a prescribed force).
     pub block_command_m: Vec<f64>,
+    /// The transient mud model's annulus pressure at the casing shoe and at the hole
+    /// bottom, and its flow out of the well at the surface (NaN without the model).
+    pub shoe_pressure_pa: Vec<f64>,
+    pub hole_bottom_pressure_pa: Vec<f64>,
+    pub flowline_flow_m3_s: Vec<f64>,
     pub top_stuck: Vec<bool>,
     pub bha_stuck: Vec<bool>,
     pub gel_broken: Vec<bool>,
@@ -357,4 +362,8 @@ pub struct DistributedRun {
     /// Envelopes over every step of the run.
     pub force_min_n: Vec<f64>,
     pub force_max_n: Vec<f64>,
+    /// The transient mud model's annulus pressure over depth and time, on the trace's
+    /// rows (None without `mud.transient`).
+    #[serde(skip)]
+    pub annulus: Option<crate::sim::annulus_map::AnnulusPressureMap>,
 }

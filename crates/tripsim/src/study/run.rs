@@ -212,7 +212,7 @@ const fn col(name: &'static str, unit: &'static str, description: &'static str) 
 }
 
 /// The trace's columns, in the order of trace.csv.
-pub const TRACE_COLUMNS: [ColumnInfo; 21] = [
+pub const TRACE_COLUMNS: [ColumnInfo; 24] = [
     col("t_s", "s", "time"),
     col(
         "x_m",
@@ -282,10 +282,25 @@ pub const TRACE_COLUMNS: [ColumnInfo; 21] = [
     col("top_stuck", "", "platform stuck on the guide rails"),
     col("bha_stuck", "", "BHA stuck on the wellbore"),
     col("gel_broken", "", "the mud's gel has broken"),
+    col(
+        "shoe_pressure_Pa",
+        "Pa",
+        "annulus pressure at the casing shoe (transient mud model; empty without it)",
+    ),
+    col(
+        "hole_bottom_pressure_Pa",
+        "Pa",
+        "annulus pressure at the hole bottom (transient mud model; empty without it)",
+    ),
+    col(
+        "flowline_flow_m3_s",
+        "m3/s",
+        "annulus flow out of the well at the surface, to the trip tank (transient mud model; empty without it)",
+    ),
 ];
 
 /// The trace's columns, borrowed, in the order of [`TRACE_COLUMNS`].
-pub fn trace_columns(t: &Trace) -> [(ColumnInfo, ColumnValues<'_>); 21] {
+pub fn trace_columns(t: &Trace) -> [(ColumnInfo, ColumnValues<'_>); 24] {
     use ColumnValues::{Flag, Number};
     let values = [
         Number(&t.t_s),
@@ -309,6 +324,9 @@ pub fn trace_columns(t: &Trace) -> [(ColumnInfo, ColumnValues<'_>); 21] {
         Flag(&t.top_stuck),
         Flag(&t.bha_stuck),
         Flag(&t.gel_broken),
+        Number(&t.shoe_pressure_pa),
+        Number(&t.hole_bottom_pressure_pa),
+        Number(&t.flowline_flow_m3_s),
     ];
     let mut i = 0;
     values.map(|v| {
@@ -318,7 +336,7 @@ pub fn trace_columns(t: &Trace) -> [(ColumnInfo, ColumnValues<'_>); 21] {
 }
 
 /// The trace's columns, moved out of it (no copy), in the order of [`TRACE_COLUMNS`].
-pub fn into_trace_columns(t: Trace) -> [(ColumnInfo, OwnedColumnValues); 21] {
+pub fn into_trace_columns(t: Trace) -> [(ColumnInfo, OwnedColumnValues); 24] {
     use OwnedColumnValues::{Flag, Number};
     let Trace {
         t_s,
@@ -342,6 +360,9 @@ pub fn into_trace_columns(t: Trace) -> [(ColumnInfo, OwnedColumnValues); 21] {
         top_stuck,
         bha_stuck,
         gel_broken,
+        shoe_pressure_pa,
+        hole_bottom_pressure_pa,
+        flowline_flow_m3_s,
     } = t;
     let values = [
         Number(t_s),
@@ -365,6 +386,9 @@ pub fn into_trace_columns(t: Trace) -> [(ColumnInfo, OwnedColumnValues); 21] {
         Flag(top_stuck),
         Flag(bha_stuck),
         Flag(gel_broken),
+        Number(shoe_pressure_pa),
+        Number(hole_bottom_pressure_pa),
+        Number(flowline_flow_m3_s),
     ];
     let mut i = 0;
     values.map(|v| {

@@ -693,6 +693,38 @@ impl TransientMud {
         (self.p[i], self.p_static[i])
     }
 
+    /// Pressure of every annulus cell, from the surface down, Pa gauge.
+    pub fn annulus_pressures_pa(&self) -> &[f64] {
+        &self.p
+    }
+
+    /// Pressure at rest of every annulus cell, Pa gauge.
+    pub fn annulus_static_pressures_pa(&self) -> &[f64] {
+        &self.p_static
+    }
+
+    /// The annulus pressure at the casing shoe (linear between the cell centres), Pa
+    /// gauge; at the surface (0) without casing.
+    pub fn shoe_pressure_pa(&self) -> f64 {
+        self.annulus_pressure_at(self.hole.casing_shoe_depth_m.max(0.0))
+    }
+
+    /// The annulus pressure at the hole bottom, Pa gauge: the last cell's plus the
+    /// weight of the half cell of mud below its centre, rho0 (1 + p/K) g cos I dz/2 (the
+    /// bottom is closed: no flow there, so no friction across that half cell).
+    pub fn bottom_pressure_pa(&self) -> f64 {
+        let s = &self.settings;
+        let last = self.p[self.cells.count - 1];
+        let rho = s.density_kg_m3 * (1.0 + last / self.k_mud);
+        last + rho * s.gravity_m_s2 * s.cos_inclination * 0.5 * self.cells.dz
+    }
+
+    /// The annulus's flow at the surface, out of the well positive (the flowline to the
+    /// trip tank), m3/s at the reference density.
+    pub fn surface_outflow_m3_s(&self) -> f64 {
+        -self.faces[0].q
+    }
+
     /// Flow at annulus face `j` (face 0 at the surface), m3/s down positive.
     pub fn annulus_flow_m3_s(&self, j: usize) -> f64 {
         self.faces[j].q

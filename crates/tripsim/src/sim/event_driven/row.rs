@@ -92,6 +92,10 @@ impl Row {
             bit_stuck: self.bha.is_stuck(),
             bit_gel_broken: self.gel_broken,
             command_m: self.command,
+            // The two-mass model has no transient mud.
+            shoe_pressure_pa: f64::NAN,
+            hole_bottom_pressure_pa: f64::NAN,
+            flowline_flow_m3_s: f64::NAN,
             contacts: Some(ContactForces {
                 guide_n: self.guide,
                 wall_n: self.wall,

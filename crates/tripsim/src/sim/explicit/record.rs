@@ -2,6 +2,8 @@
 //! ends), every extreme and the element forces' envelope at every step.
 
 use crate::mud::window::WindowTracker;
+use crate::mud::window_cells::CellWindow;
+use crate::sim::annulus_map::AnnulusPressureMap;
 use crate::sim::explicit::Simulator;
 use crate::sim::recorder::{push_row, ContactForces, Extremes, Instant, Recorder};
 use crate::sim::results::Trace;
@@ -20,6 +22,8 @@ pub struct RunRecord {
     /// Times and rows of the sampled element-force table (axial force, tension positive).
     pub force_times_s: Vec<f64>,
     pub element_force_n: Vec<Vec<f64>>,
+    /// The transient mud model's annulus pressure on every row (None without it).
+    pub annulus: Option<AnnulusPressureMap>,
 }
 
 /// Rows every `steps_per_row` instants (instant 0 included), or at every multiple of an
@@ -38,6 +42,10 @@ pub struct StandardRecorder {
     /// forces) its element forces, dynamic part.
     before: Option<(Instant, ContactForces)>,
     before_forces: Vec<f64>,
+    /// The annulus pressures of the instant kept in `before` (transient mud).
+    before_pressure: Vec<f64>,
+    /// The window's edges at the transient model's open-hole cells, once seen.
+    cells: Option<CellWindow>,
     record: RunRecord,
 }
 
@@ -51,6 +59,8 @@ impl StandardRecorder {
             rows: 0,
             before: None,
             before_forces: Vec::new(),
+            before_pressure: Vec::new(),
+            cells: None,
             record: RunRecord {
                 trace: Trace::default(),
                 extremes: Extremes::default(),
@@ -60,6 +70,7 @@ impl StandardRecorder {
                 force_min_time_s: vec![0.0; static_force_n.len()],
                 force_times_s: Vec::new(),
                 element_force_n: Vec::new(),
+                annulus: None,
             },
         }
     }
@@ -102,6 +113,7 @@ impl StandardRecorder {
             sim.element_dynamic_forces_n(),
             None,
             &sim.model().element_static_force_n,
+            sim.transient_mud().map(|tm| tm.annulus_pressures_pa()),
         );
     }
 
@@ -114,8 +126,12 @@ impl StandardRecorder {
         forces: &[f64],
         before: Option<f64>,
         static_force_n: &[f64],
+        pressure: Option<&[f64]>,
     ) {
         push_row(&mut self.record.trace, i, contacts);
+        if let (Some(map), Some(p)) = (&mut self.record.annulus, pressure) {
+            map.push(i.t_s, p, before.map(|w| (&self.before_pressure[..], w)));
+        }
         if self.rows % self.rows_per_force_row == 0 {
             self.record.force_times_s.push(i.t_s);
             let row = match before {
@@ -142,6 +158,7 @@ impl StandardRecorder {
         let dt = sim.time_step_s();
         let tol = 1e-9 * dt;
         let statics = &sim.model().element_static_force_n;
+        let pressure = sim.transient_mud().map(|tm| tm.annulus_pressures_pa());
         loop {
             let t_row = self.rows as f64 * interval;
             if i.t_s < t_row - tol {
@@ -158,14 +175,18 @@ impl StandardRecorder {
                         wall_n: ca.wall_n + w * (contacts.wall_n - ca.wall_n),
                         mud_n: ca.mud_n + w * (contacts.mud_n - ca.mud_n),
                     };
-                    self.push(&row, &c, forces, Some(w), statics);
+                    self.push(&row, &c, forces, Some(w), statics, pressure);
                 }
-                _ => self.push(i, &contacts, forces, None, statics),
+                _ => self.push(i, &contacts, forces, None, statics, pressure),
             }
         }
         let t_next = self.rows as f64 * interval;
         if t_next < i.t_s + dt - tol {
             self.before = Some((*i, Self::contacts(sim, i)));
+            if let Some(p) = pressure {
+                self.before_pressure.clear();
+                self.before_pressure.extend_from_slice(p);
+            }
             if self.rows % self.rows_per_force_row == 0 {
                 self.before_forces.clear();
                 self.before_forces
@@ -206,13 +227,33 @@ fn lerp_instant(a: &Instant, b: &Instant, w: f64, t_s: f64) -> Instant {
         bit_stuck: near.bit_stuck,
         bit_gel_broken: near.bit_gel_broken,
         command_m: l(a.command_m, b.command_m),
+        shoe_pressure_pa: l(a.shoe_pressure_pa, b.shoe_pressure_pa),
+        hole_bottom_pressure_pa: l(a.hole_bottom_pressure_pa, b.hole_bottom_pressure_pa),
+        flowline_flow_m3_s: l(a.flowline_flow_m3_s, b.flowline_flow_m3_s),
         contacts: None,
     }
 }
 
 impl Recorder<Simulator> for StandardRecorder {
     fn record(&mut self, sim: &Simulator, i: &Instant) {
-        self.record.extremes.update(i);
+        let x = &mut self.record.extremes;
+        match (sim.transient_mud(), x.window.is_some()) {
+            (Some(tm), true) => {
+                // The window from the pressure of every open-hole cell at this step
+                // ([`crate::mud::window_cells`]); the share is not used.
+                x.update_scalars(i);
+                let w = x.window.as_mut().expect("checked");
+                let cells = self.cells.get_or_insert_with(|| {
+                    w.share_speed_m_s = None;
+                    CellWindow::new(&w.window, tm.annulus_cells())
+                });
+                w.take(i.t_s, cells.margins(tm.annulus_pressures_pa(), 0.0));
+            }
+            _ => x.update(i),
+        }
+        if let (Some(tm), None) = (sim.transient_mud(), &self.record.annulus) {
+            self.record.annulus = Some(AnnulusPressureMap::of(tm));
+        }
         let r = &mut self.record;
         envelope(
             i.t_s,

@@ -301,6 +301,14 @@ impl Simulator {
         let y = self.u[last] - dt * vbn;
         let bit_stuck = vbn == 0.0;
         let transient = self.transient.as_ref().map(|tm| tm.bit_surge_pa());
+        let (shoe_pa, bottom_pa, flowline) = match &self.transient {
+            Some(tm) => (
+                tm.shoe_pressure_pa(),
+                tm.bottom_pressure_pa(),
+                tm.surface_outflow_m3_s(),
+            ),
+            None => (f64::NAN, f64::NAN, f64::NAN),
+        };
         let friction_pressure_pa = if let Some(p) = transient {
             p
         } else if CLOSED {
@@ -377,6 +385,9 @@ impl Simulator {
             bit_stuck,
             bit_gel_broken: self.gel_broken[last],
             command_m: m.hoist.command_m(t),
+            shoe_pressure_pa: shoe_pa,
+            hole_bottom_pressure_pa: bottom_pa,
+            flowline_flow_m3_s: flowline,
             contacts: None,
         };
         self.step += 1;

@@ -129,6 +129,7 @@ pub fn simulate_distributed_trapezoidal(
         element_force_n,
         force_min_n: envelope.force_min_n,
         force_max_n: envelope.force_max_n,
+        annulus: None,
     })
 }
 

@@ -2,10 +2,12 @@
 //! rate, the drilling line's work.
 
 use crate::mud::window::{AnnulusState, FormationWindow, PressureShare};
+use crate::mud::window_cells::CellWindow;
 use crate::rig::drawworks::{
     dead_line_tension_n, max_equivalent_derrick_load_n, weight_indicator_n, LineMotion,
 };
 use crate::rig::hoisting::{derrick_load, fast_line_tension, Hoist};
+use crate::sim::annulus_map::TripAnnulusEnvelope;
 use crate::sim::explicit::Simulator;
 use crate::sim::recorder::{Extreme, Instant, Recorder};
 use crate::GRAVITY_M_S2;
@@ -41,6 +43,12 @@ pub struct TripTrace {
     pub emw_kg_m3: Vec<f64>,
     /// Fall of the mud level at the surface (hole not yet filled), along the hole.
     pub level_drop_m: Vec<f64>,
+    /// The transient mud model's annulus pressure at the casing shoe and at the hole
+    /// bottom (less the unfilled level's hydrostatic), Pa, and the annulus's flow out of
+    /// the well at the surface (the flowline to the trip tank), m3/s; NaN without it.
+    pub shoe_pressure_pa: Vec<f64>,
+    pub hole_bottom_pressure_pa: Vec<f64>,
+    pub flowline_flow_m3_s: Vec<f64>,
 }
 
 impl TripTrace {
@@ -76,6 +84,11 @@ impl TripTrace {
             .append(&mut later.bottom_hole_pressure_pa);
         self.emw_kg_m3.append(&mut later.emw_kg_m3);
         self.level_drop_m.append(&mut later.level_drop_m);
+        self.shoe_pressure_pa.append(&mut later.shoe_pressure_pa);
+        self.hole_bottom_pressure_pa
+            .append(&mut later.hole_bottom_pressure_pa);
+        self.flowline_flow_m3_s
+            .append(&mut later.flowline_flow_m3_s);
     }
 }
 
@@ -108,6 +121,17 @@ pub struct StandExtremes {
     pub pore_critical_tvd_m: f64,
     pub fracture_critical_depth_m: f64,
     pub fracture_critical_tvd_m: f64,
+    /// The transient mud model's pressure at the casing shoe and at the hole bottom
+    /// (less the unfilled level's hydrostatic): largest and least (infinite without the
+    /// model).
+    pub max_shoe_pressure: Extreme,
+    pub min_shoe_pressure: Extreme,
+    pub max_hole_bottom_pressure: Extreme,
+    pub min_hole_bottom_pressure: Extreme,
+    /// The flowline's flow out of the well summed over the stand's steps: the trip
+    /// tank's volume change (negative: the tank fed the well), m3; NaN without the
+    /// transient mud model.
+    pub trip_tank_change_m3: f64,
 }
 
 impl Default for StandExtremes {
@@ -130,6 +154,11 @@ impl Default for StandExtremes {
             pore_critical_tvd_m: f64::NAN,
             fracture_critical_depth_m: f64::NAN,
             fracture_critical_tvd_m: f64::NAN,
+            max_shoe_pressure: Extreme::new(f64::NEG_INFINITY),
+            min_shoe_pressure: Extreme::new(f64::INFINITY),
+            max_hole_bottom_pressure: Extreme::new(f64::NEG_INFINITY),
+            min_hole_bottom_pressure: Extreme::new(f64::INFINITY),
+            trip_tank_change_m3: f64::NAN,
         }
     }
 }
@@ -183,6 +212,11 @@ pub struct TripRecorder {
     pub trace: TripTrace,
     /// The last row's values (for rows over a rest stepped over).
     last_row: Row,
+    /// The window's edges at the transient model's open-hole cells, once seen (the
+    /// annulus cells are the hole's, the same for every model of the trip).
+    cells: Option<CellWindow>,
+    /// Each stand's annulus pressure envelope (transient mud model).
+    pub annulus: Option<TripAnnulusEnvelope>,
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -196,6 +230,9 @@ struct Row {
     bhp_pa: f64,
     emw_kg_m3: f64,
     level_drop_m: f64,
+    shoe_pa: f64,
+    bottom_pa: f64,
+    flowline_m3_s: f64,
 }
 
 impl TripRecorder {
@@ -240,6 +277,8 @@ impl TripRecorder {
             line_work_j: 0.0,
             trace: TripTrace::default(),
             last_row: Row::default(),
+            cells: None,
+            annulus: None,
         }
     }
 
@@ -280,6 +319,9 @@ impl TripRecorder {
         let mut row = self.last_row;
         row.top_speed_m_s = 0.0;
         row.bit_speed_m_s = 0.0;
+        if row.flowline_m3_s.is_finite() {
+            row.flowline_m3_s = 0.0;
+        }
         while self.next_row_s <= until_s + 1e-9 {
             let t = self.next_row_s;
             self.push_row(t, &row);
@@ -294,6 +336,8 @@ impl TripRecorder {
         // The drum still: the indicator reads the hook load.
         r.weight_indicator_n = hook_load_n;
         r.bhp_pa -= (level_drop_m - r.level_drop_m) * self.level_pa_per_m;
+        r.shoe_pa -= (level_drop_m - r.level_drop_m) * self.level_pa_per_m;
+        r.bottom_pa -= (level_drop_m - r.level_drop_m) * self.level_pa_per_m;
         r.level_drop_m = level_drop_m;
         if tvd_m > 0.0 {
             r.emw_kg_m3 = r.bhp_pa / (GRAVITY_M_S2 * tvd_m);
@@ -318,6 +362,9 @@ impl TripRecorder {
             bhp_pa,
             emw_kg_m3: bhp_pa / (GRAVITY_M_S2 * tvd),
             level_drop_m: 0.0,
+            shoe_pa: f64::NAN,
+            bottom_pa: f64::NAN,
+            flowline_m3_s: f64::NAN,
         };
     }
 
@@ -348,6 +395,9 @@ impl TripRecorder {
         tr.bottom_hole_pressure_pa.push(row.bhp_pa);
         tr.emw_kg_m3.push(row.emw_kg_m3);
         tr.level_drop_m.push(row.level_drop_m);
+        tr.shoe_pressure_pa.push(row.shoe_pa);
+        tr.hole_bottom_pressure_pa.push(row.bottom_pa);
+        tr.flowline_flow_m3_s.push(row.flowline_m3_s);
         self.next_row_s += self.output_interval_s;
     }
 }
@@ -389,15 +439,51 @@ impl Recorder<Simulator> for TripRecorder {
         x.min_emw.min(emw, t);
         x.max_emw.max(emw, t);
         x.peak_bit_speed.max(i.vy_m_s.abs(), t);
-        let margins = self.window.margins(
-            &self.share,
-            &AnnulusState {
-                bit_depth_m: bit_depth,
-                pressure_change_pa: dp,
-                level_drop_m: level,
-                gradient_pa_m: self.level_pa_per_m,
-            },
-        );
+        // The unfilled level lowers the pressure at every depth below it by its
+        // hydrostatic (the transient model's surface is at the flowline, p = 0).
+        let level_pa = level * self.level_pa_per_m;
+        let shoe = i.shoe_pressure_pa - level_pa;
+        let bottom = i.hole_bottom_pressure_pa - level_pa;
+        x.max_shoe_pressure.max(shoe, t);
+        x.min_shoe_pressure.min(shoe, t);
+        x.max_hole_bottom_pressure.max(bottom, t);
+        x.min_hole_bottom_pressure.min(bottom, t);
+        if i.flowline_flow_m3_s.is_finite() {
+            let sum = if x.trip_tank_change_m3.is_nan() {
+                0.0
+            } else {
+                x.trip_tank_change_m3
+            };
+            x.trip_tank_change_m3 = sum + i.flowline_flow_m3_s * dt;
+        }
+        let margins = match sim.transient_mud() {
+            // The pressure of every open-hole cell at this step
+            // ([`crate::mud::window_cells`]).
+            Some(tm) => {
+                let cells = self
+                    .cells
+                    .get_or_insert_with(|| CellWindow::new(&self.window, tm.annulus_cells()));
+                let annulus = self
+                    .annulus
+                    .get_or_insert_with(|| TripAnnulusEnvelope::of(tm));
+                let p = tm.annulus_pressures_pa();
+                annulus.take(self.stand, t, p, level_pa);
+                if cells.annulus_cells() == p.len() {
+                    cells.margins(p, level_pa)
+                } else {
+                    CellWindow::new(&self.window, tm.annulus_cells()).margins(p, level_pa)
+                }
+            }
+            None => self.window.margins(
+                &self.share,
+                &AnnulusState {
+                    bit_depth_m: bit_depth,
+                    pressure_change_pa: dp,
+                    level_drop_m: level,
+                    gradient_pa_m: self.level_pa_per_m,
+                },
+            ),
+        };
         if let Some(c) = margins.pore {
             if c.margin_pa < x.min_pore_margin_pa.value {
                 x.min_pore_margin_pa.min(c.margin_pa, t);
@@ -429,6 +515,9 @@ impl Recorder<Simulator> for TripRecorder {
             bhp_pa: bhp,
             emw_kg_m3: emw,
             level_drop_m: level,
+            shoe_pa: shoe,
+            bottom_pa: bottom,
+            flowline_m3_s: i.flowline_flow_m3_s,
         };
         if t >= self.next_row_s - 0.5 * dt {
             let row = self.last_row;

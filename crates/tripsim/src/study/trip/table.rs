@@ -16,7 +16,7 @@ const fn col(name: &'static str, unit: &'static str, description: &'static str) 
 
 /// The columns of a trip's trace, in the order of trace.csv (`hook_load_N` the true hook
 /// load, `weight_indicator_N` as the rig's weight indicator reads it).
-pub const TRACE_COLUMNS: [ColumnInfo; 16] = [
+pub const TRACE_COLUMNS: [ColumnInfo; 19] = [
     col("t_s", "s", "trip time"),
     col(
         "stand",
@@ -69,6 +69,21 @@ pub const TRACE_COLUMNS: [ColumnInfo; 16] = [
         "m",
         "fall of the mud level at the surface, along the hole",
     ),
+    col(
+        "shoe_pressure_Pa",
+        "Pa",
+        "annulus pressure at the casing shoe (transient mud model; empty without it)",
+    ),
+    col(
+        "hole_bottom_pressure_Pa",
+        "Pa",
+        "annulus pressure at the hole bottom (transient mud model; empty without it)",
+    ),
+    col(
+        "flowline_flow_m3_s",
+        "m3/s",
+        "annulus flow out of the well at the surface, to the trip tank (transient mud model; empty without it)",
+    ),
 ];
 
 /// One column of a trip's trace, borrowed.
@@ -80,7 +95,7 @@ pub enum TraceValues<'a> {
 }
 
 /// The trip trace's columns, borrowed, in the order of [`TRACE_COLUMNS`].
-pub fn trace_columns(t: &TripTrace) -> [(ColumnInfo, TraceValues<'_>); 16] {
+pub fn trace_columns(t: &TripTrace) -> [(ColumnInfo, TraceValues<'_>); 19] {
     use TraceValues::{Count, Flag, Number};
     let values = [
         Number(&t.t_s),
@@ -99,6 +114,9 @@ pub fn trace_columns(t: &TripTrace) -> [(ColumnInfo, TraceValues<'_>); 16] {
         Number(&t.bottom_hole_pressure_pa),
         Number(&t.emw_kg_m3),
         Number(&t.level_drop_m),
+        Number(&t.shoe_pressure_pa),
+        Number(&t.hole_bottom_pressure_pa),
+        Number(&t.flowline_flow_m3_s),
     ];
     let mut i = 0;
     values.map(|v| {
@@ -142,7 +160,7 @@ pub fn stand_columns(run: &TripRun) -> Vec<Column> {
     fn o(v: Option<f64>) -> Cell {
         Cell::Number(v.unwrap_or(f64::NAN))
     }
-    let columns: [(&str, &str, Get); 45] = [
+    let columns: [(&str, &str, Get); 50] = [
         ("stand", "", |r| n(r.number as f64)),
         ("bit_start_m", "m", |r| n(r.bit_start_m)),
         ("bit_end_m", "m", |r| n(r.bit_end_m)),
@@ -215,6 +233,17 @@ pub fn stand_columns(run: &TripRun) -> Vec<Column> {
         ("plan_failed_max_fracture_excess_Pa", "Pa", |r| {
             o(r.search.and_then(|x| x.failed_max_fracture_excess_pa))
         }),
+        // The transient mud model's pressure at the shoe and the hole bottom over the
+        // stand (every step) and the trip tank's volume change (empty without it).
+        ("max_shoe_pressure_Pa", "Pa", |r| o(r.max_shoe_pressure_pa)),
+        ("min_shoe_pressure_Pa", "Pa", |r| o(r.min_shoe_pressure_pa)),
+        ("max_hole_bottom_pressure_Pa", "Pa", |r| {
+            o(r.max_hole_bottom_pressure_pa)
+        }),
+        ("min_hole_bottom_pressure_Pa", "Pa", |r| {
+            o(r.min_hole_bottom_pressure_pa)
+        }),
+        ("trip_tank_change_m3", "m3", |r| o(r.trip_tank_change_m3)),
     ];
     columns
         .into_iter()

@@ -197,6 +197,7 @@ pub fn plan_run(
         stands: results,
         trace: d.rec.trace,
         summary,
+        annulus: d.rec.annulus,
     })
 }
 

@@ -76,6 +76,17 @@ pub struct StandResult {
     pub max_fracture_excess_pa: Option<f64>,
     pub fracture_critical_depth_m: Option<f64>,
     pub fracture_critical_tvd_m: Option<f64>,
+    /// The transient mud model's annulus pressure at the casing shoe and at the hole
+    /// bottom over the stand, every step (less the unfilled level's hydrostatic), Pa;
+    /// None without the model.
+    pub max_shoe_pressure_pa: Option<f64>,
+    pub min_shoe_pressure_pa: Option<f64>,
+    pub max_hole_bottom_pressure_pa: Option<f64>,
+    pub min_hole_bottom_pressure_pa: Option<f64>,
+    /// The trip tank's volume change over the stand: the flowline's flow out of the well
+    /// summed over its steps (negative: the tank fed the well), m3; None without the
+    /// transient mud model.
+    pub trip_tank_change_m3: Option<f64>,
     pub extremes: StandExtremes,
 }
 
@@ -235,4 +246,7 @@ pub struct TripRun {
     pub stands: Vec<StandResult>,
     pub trace: TripTrace,
     pub summary: TripSummary,
+    /// Each stand's annulus pressure envelope (the transient mud model's; None without
+    /// it).
+    pub annulus: Option<crate::sim::annulus_map::TripAnnulusEnvelope>,
 }

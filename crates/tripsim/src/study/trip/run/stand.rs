@@ -61,6 +61,7 @@ pub fn run_as_planned(
         stands: results,
         trace: d.rec.trace,
         summary,
+        annulus: d.rec.annulus,
     })
 }
 
@@ -334,6 +335,11 @@ impl Driver<'_> {
                 .then_some(x.max_fracture_excess_pa.value),
             fracture_critical_depth_m: finite(x.fracture_critical_depth_m),
             fracture_critical_tvd_m: finite(x.fracture_critical_tvd_m),
+            max_shoe_pressure_pa: finite(x.max_shoe_pressure.value),
+            min_shoe_pressure_pa: finite(x.min_shoe_pressure.value),
+            max_hole_bottom_pressure_pa: finite(x.max_hole_bottom_pressure.value),
+            min_hole_bottom_pressure_pa: finite(x.min_hole_bottom_pressure.value),
+            trip_tank_change_m3: finite(x.trip_tank_change_m3),
             extremes: x,
         }
     }
