@@ -4,8 +4,9 @@
 use super::bounded;
 use super::input::Input;
 use crate::figures::chart::{write_figure, Figure};
-use crate::figures::{heatmap, run_figures};
+use crate::figures::{heatmap, pressure_map, run_figures};
 use crate::terminal::{progress, run_table};
+use crate::write::annulus_files;
 use crate::write::csv::{number, push_number, write_trace};
 use crate::write::folder::{self, write_dir_atomically, Target};
 use crate::write::json::write_summary;
@@ -72,9 +73,19 @@ pub(crate) fn run(
                 )
             );
             out!("{}", run_table::distributed_table(&d.summary));
+            let annulus = match (&d.annulus, format) {
+                (None, _) => "",
+                (Some(_), Format::Csv) => ", annulus_pressure.csv, pressure_map.png",
+                (Some(_), Format::Parquet) => ", annulus_pressure.parquet, pressure_map.png",
+                (Some(_), Format::Both) => {
+                    ", annulus_pressure.csv, annulus_pressure.parquet, pressure_map.png"
+                }
+            };
             super::wrote(
                 out,
-                &format!("{files}, {force_files}, force_map.png, force_envelope .png/.svg"),
+                &format!(
+                    "{files}, {force_files}, force_map.png, force_envelope .png/.svg{annulus}"
+                ),
                 written,
                 false,
             )?;
@@ -102,7 +113,7 @@ fn write_run(
             return Ok(());
         }
         if format == Format::Parquet {
-            for table in ["trace.csv", "string_force.csv"] {
+            for table in ["trace.csv", "string_force.csv", "annulus_pressure.csv"] {
                 let path = dir.join(table);
                 if path.exists() {
                     std::fs::remove_file(&path)
@@ -113,6 +124,14 @@ fn write_run(
         parquet::write_trace(&dir.join("trace.parquet"), run.trace())?;
         if let Some(map) = run.force_map() {
             parquet::write_force_map(&dir.join("string_force.parquet"), &map)?;
+        }
+        if let Run::Distributed(d) = run {
+            if let Some(map) = &d.annulus {
+                parquet::write_table(
+                    &dir.join("annulus_pressure.parquet"),
+                    &annulus_files::run_columns(map),
+                )?;
+            }
         }
         Ok(())
     })
@@ -160,6 +179,10 @@ fn write_distributed_run_into(
     let extra = serde_json::to_value(tripsim::study::run::DistributedDetails::of(&run.summary))?;
     {
         write_run_files(dir, scenario, model, &sim, Some(("distributed", extra)))?;
+        if let Some(map) = &run.annulus {
+            annulus_files::write_run_csv(&dir.join("annulus_pressure.csv"), map)?;
+            pressure_map::write_run_map(dir, map)?;
+        }
         // Element forces: one row per sampled time, one column per element midpoint.
         let path = dir.join("string_force.csv");
         let mut w = csv::Writer::from_path(&path)

@@ -5,6 +5,7 @@ use super::input::Input;
 use crate::figures::trip_figures;
 use crate::terminal::progress::Counter;
 use crate::terminal::trip_table::table;
+use crate::write::annulus_files;
 use crate::write::folder::{write_dir_atomically, Target};
 use crate::write::parquet::Format;
 use crate::write::trip_files::{trace_columns, write_stands, write_summary, write_trace};
@@ -43,6 +44,9 @@ pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool)
         write_stands(&dir.join("stands.csv"), &run)?;
         if format != Format::Parquet {
             write_trace(&dir.join("trace.csv"), &run.trace)?;
+            if let Some(env) = &run.annulus {
+                annulus_files::write_trip_csv(&dir.join("annulus_pressure.csv"), env)?;
+            }
         }
         if format != Format::Csv {
             crate::write::parquet::write_table(
@@ -53,6 +57,15 @@ pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool)
                 &dir.join("trace.parquet"),
                 &trace_columns(&run.trace),
             )?;
+            if let Some(env) = &run.annulus {
+                crate::write::parquet::write_table(
+                    &dir.join("annulus_pressure.parquet"),
+                    &annulus_files::trip_columns(env),
+                )?;
+            }
+        }
+        if let Some(env) = &run.annulus {
+            crate::figures::pressure_map::write_trip_map(dir, env)?;
         }
         write_summary(&dir.join("summary.json"), &scenario, &run)?;
         trip_figures::write_figures(dir, &scenario, &run)
@@ -63,9 +76,19 @@ pub fn trip(input: &Input, out: Option<&Path>, format: Format, allow_long: bool)
         Format::Parquet => "stands.csv, stands.parquet, trace.parquet",
         Format::Both => "stands.csv, trace.csv, stands.parquet, trace.parquet",
     };
+    let annulus = match (&run.annulus, format) {
+        (None, _) => "",
+        (Some(_), Format::Csv) => ", annulus_pressure.csv, pressure_map.png",
+        (Some(_), Format::Parquet) => ", annulus_pressure.parquet, pressure_map.png",
+        (Some(_), Format::Both) => {
+            ", annulus_pressure.csv, annulus_pressure.parquet, pressure_map.png"
+        }
+    };
     super::wrote(
         out,
-        &format!("{tables}, summary.json, hook_load, broomstick, emw, trip_speed .png/.svg"),
+        &format!(
+            "{tables}, summary.json, hook_load, broomstick, emw, trip_speed .png/.svg{annulus}"
+        ),
         written,
         false,
     )

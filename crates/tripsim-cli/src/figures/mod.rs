@@ -4,6 +4,7 @@
 pub(crate) mod chart;
 pub(crate) mod drag_figures;
 pub(crate) mod heatmap;
+pub(crate) mod pressure_map;
 pub(crate) mod run_figures;
 pub(crate) mod tornado;
 pub(crate) mod trip_figures;

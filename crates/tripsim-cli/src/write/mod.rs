@@ -1,6 +1,7 @@
 //! What goes to disk: CSV, JSON, Parquet, the output folder (temporary place, move, manifest).
 //! May use no other folder of the crate.
 
+pub(crate) mod annulus_files;
 pub(crate) mod csv;
 pub(crate) mod folder;
 pub(crate) mod json;
