@@ -368,6 +368,14 @@ impl TripRecorder {
         };
     }
 
+    /// The transient mud model's shoe and hole-bottom pressures at rest before the first
+    /// step, and no flow, for the rows over a rest before anything moves.
+    pub fn start_pressures(&mut self, shoe_pa: f64, bottom_pa: f64) {
+        self.last_row.shoe_pa = shoe_pa;
+        self.last_row.bottom_pa = bottom_pa;
+        self.last_row.flowline_m3_s = 0.0;
+    }
+
     /// The hook load of the last instant or row.
     pub fn last_hook_load_n(&self) -> f64 {
         self.last_row.hook_load_n

@@ -318,6 +318,10 @@ impl<'a> Driver<'a> {
             trip,
         };
         d.rec.start_at_rest(d.trip.from_m, d.block_weight_n);
+        if let Some(tm) = d.sim.transient_mud() {
+            d.rec
+                .start_pressures(tm.shoe_pressure_pa(), tm.bottom_pressure_pa());
+        }
         let drive = line_drive(s, d.sim.model(), d.pickup_crown_m(), 0.0, d.block_weight_n);
         let profile = SpeedProfile::new(0.0, 1.0, 0.0, 0.0, 0.0);
         d.sim.set_hoist(Hoist::Line { drive, profile });
