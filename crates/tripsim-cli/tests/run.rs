@@ -44,7 +44,12 @@ fn run_writes_every_output_file() {
         .map(|(i, line)| {
             let row: Vec<f64> = line
                 .split(',')
-                .map(|f| f.parse().unwrap_or_else(|_| panic!("row {i}: {f:?}")))
+                // Empty: a value the run does not have (the transient mud model's
+                // columns without the model).
+                .map(|f| match f {
+                    "" => f64::NAN,
+                    f => f.parse().unwrap_or_else(|_| panic!("row {i}: {f:?}")),
+                })
                 .collect();
             assert_eq!(row.len(), header.len(), "row {i}: {line}");
             row
