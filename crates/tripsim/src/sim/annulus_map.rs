@@ -87,6 +87,9 @@ pub struct TripAnnulusEnvelope {
     pub depths_m: Vec<f64>,
     pub static_pa: Vec<f64>,
     pub stands: Vec<StandEnvelope>,
+    /// A model's pressures at these depths when its cells are others.
+    #[serde(skip)]
+    scratch: Vec<f64>,
 }
 
 impl TripAnnulusEnvelope {
@@ -97,18 +100,26 @@ impl TripAnnulusEnvelope {
             depths_m: map.depths_m,
             static_pa: map.static_pa,
             stands: Vec::new(),
+            scratch: Vec::new(),
         }
     }
 
-    /// Take the pressures `pressure_pa` less `less_pa` of stand `stand` at trip time
-    /// `t_s` (a new stand opens its envelope). A model whose annulus has other cells is
-    /// skipped.
+    /// Take the annulus pressures of `tm` less `less_pa` of stand `stand` at trip time
+    /// `t_s` (a new stand opens its envelope). A model whose annulus has other cells (its
+    /// mesh's longest element is another) is read at these cells' depths, linear between
+    /// its own ([`TransientMud::annulus_pressure_at`]).
     #[inline]
-    pub fn take(&mut self, stand: u32, t_s: f64, pressure_pa: &[f64], less_pa: f64) {
+    pub fn take(&mut self, stand: u32, t_s: f64, tm: &TransientMud, less_pa: f64) {
         let n = self.depths_m.len();
-        if pressure_pa.len() != n {
-            return;
-        }
+        let own = tm.annulus_pressures_pa();
+        let pressure_pa = if own.len() == n {
+            own
+        } else {
+            self.scratch.clear();
+            self.scratch
+                .extend(self.depths_m.iter().map(|&z| tm.annulus_pressure_at(z)));
+            &self.scratch[..]
+        };
         if self.stands.last().is_none_or(|s| s.stand != stand) {
             self.stands.push(StandEnvelope {
                 stand,

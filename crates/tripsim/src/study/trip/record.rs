@@ -468,19 +468,19 @@ impl Recorder<Simulator> for TripRecorder {
             // The pressure of every open-hole cell at this step
             // ([`crate::mud::window_cells`]).
             Some(tm) => {
-                let cells = self
-                    .cells
-                    .get_or_insert_with(|| CellWindow::new(&self.window, tm.annulus_cells()));
-                let annulus = self
-                    .annulus
-                    .get_or_insert_with(|| TripAnnulusEnvelope::of(tm));
                 let p = tm.annulus_pressures_pa();
-                annulus.take(self.stand, t, p, level_pa);
-                if cells.annulus_cells() == p.len() {
-                    cells.margins(p, level_pa)
-                } else {
-                    CellWindow::new(&self.window, tm.annulus_cells()).margins(p, level_pa)
+                // A model of another mesh has other cells: their edges, once.
+                if self
+                    .cells
+                    .as_ref()
+                    .is_none_or(|c| c.annulus_cells() != p.len())
+                {
+                    self.cells = Some(CellWindow::new(&self.window, tm.annulus_cells()));
                 }
+                self.annulus
+                    .get_or_insert_with(|| TripAnnulusEnvelope::of(tm))
+                    .take(self.stand, t, tm, level_pa);
+                self.cells.as_ref().expect("set above").margins(p, level_pa)
             }
             None => self.window.margins(
                 &self.share,
