@@ -55,6 +55,37 @@ pub enum SimulationError {
     NegativeBottomHolePressure { t_s: f64, pressure_pa: f64 },
 }
 
+/// A column whose value is NaN where a run has none (the transient mud model's columns
+/// without the model): equal to another when its values are, NaN to NaN, so that two
+/// identical traces compare equal.
+#[derive(Clone, Debug, Default, Serialize)]
+#[serde(transparent)]
+pub struct NanColumn(pub Vec<f64>);
+
+impl PartialEq for NanColumn {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.len() == other.0.len()
+            && self
+                .0
+                .iter()
+                .zip(&other.0)
+                .all(|(a, b)| a == b || (a.is_nan() && b.is_nan()))
+    }
+}
+
+impl std::ops::Deref for NanColumn {
+    type Target = Vec<f64>;
+    fn deref(&self) -> &Vec<f64> {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for NanColumn {
+    fn deref_mut(&mut self) -> &mut Vec<f64> {
+        &mut self.0
+    }
+}
+
 /// Time series at the output times, one vector per column (SI units).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Trace {
@@ -89,9 +120,9 @@ pub struct Trace {
     pub block_command_m: Vec<f64>,
     /// The transient mud model's annulus pressure at the casing shoe and at the hole
     /// bottom, and its flow out of the well at the surface (NaN without the model).
-    pub shoe_pressure_pa: Vec<f64>,
-    pub hole_bottom_pressure_pa: Vec<f64>,
-    pub flowline_flow_m3_s: Vec<f64>,
+    pub shoe_pressure_pa: NanColumn,
+    pub hole_bottom_pressure_pa: NanColumn,
+    pub flowline_flow_m3_s: NanColumn,
     pub top_stuck: Vec<bool>,
     pub bha_stuck: Vec<bool>,
     pub gel_broken: Vec<bool>,

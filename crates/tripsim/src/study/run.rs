@@ -386,9 +386,9 @@ pub fn into_trace_columns(t: Trace) -> [(ColumnInfo, OwnedColumnValues); 24] {
         Flag(top_stuck),
         Flag(bha_stuck),
         Flag(gel_broken),
-        Number(shoe_pressure_pa),
-        Number(hole_bottom_pressure_pa),
-        Number(flowline_flow_m3_s),
+        Number(shoe_pressure_pa.0),
+        Number(hole_bottom_pressure_pa.0),
+        Number(flowline_flow_m3_s.0),
     ];
     let mut i = 0;
     values.map(|v| {

@@ -10,6 +10,7 @@ use crate::rig::hoisting::{derrick_load, fast_line_tension, Hoist};
 use crate::sim::annulus_map::TripAnnulusEnvelope;
 use crate::sim::explicit::Simulator;
 use crate::sim::recorder::{Extreme, Instant, Recorder};
+use crate::sim::results::NanColumn;
 use crate::GRAVITY_M_S2;
 use serde::Serialize;
 
@@ -46,9 +47,9 @@ pub struct TripTrace {
     /// The transient mud model's annulus pressure at the casing shoe and at the hole
     /// bottom (less the unfilled level's hydrostatic), Pa, and the annulus's flow out of
     /// the well at the surface (the flowline to the trip tank), m3/s; NaN without it.
-    pub shoe_pressure_pa: Vec<f64>,
-    pub hole_bottom_pressure_pa: Vec<f64>,
-    pub flowline_flow_m3_s: Vec<f64>,
+    pub shoe_pressure_pa: NanColumn,
+    pub hole_bottom_pressure_pa: NanColumn,
+    pub flowline_flow_m3_s: NanColumn,
 }
 
 impl TripTrace {
@@ -129,9 +130,9 @@ pub struct StandExtremes {
     pub max_hole_bottom_pressure: Extreme,
     pub min_hole_bottom_pressure: Extreme,
     /// The flowline's flow out of the well summed over the stand's steps: the trip
-    /// tank's volume change (negative: the tank fed the well), m3; NaN without the
+    /// tank's volume change (negative: the tank fed the well), m3; None without the
     /// transient mud model.
-    pub trip_tank_change_m3: f64,
+    pub trip_tank_change_m3: Option<f64>,
 }
 
 impl Default for StandExtremes {
@@ -158,7 +159,7 @@ impl Default for StandExtremes {
             min_shoe_pressure: Extreme::new(f64::INFINITY),
             max_hole_bottom_pressure: Extreme::new(f64::NEG_INFINITY),
             min_hole_bottom_pressure: Extreme::new(f64::INFINITY),
-            trip_tank_change_m3: f64::NAN,
+            trip_tank_change_m3: None,
         }
     }
 }
@@ -457,12 +458,8 @@ impl Recorder<Simulator> for TripRecorder {
         x.max_hole_bottom_pressure.max(bottom, t);
         x.min_hole_bottom_pressure.min(bottom, t);
         if i.flowline_flow_m3_s.is_finite() {
-            let sum = if x.trip_tank_change_m3.is_nan() {
-                0.0
-            } else {
-                x.trip_tank_change_m3
-            };
-            x.trip_tank_change_m3 = sum + i.flowline_flow_m3_s * dt;
+            let sum = x.trip_tank_change_m3.unwrap_or(0.0);
+            x.trip_tank_change_m3 = Some(sum + i.flowline_flow_m3_s * dt);
         }
         let margins = match sim.transient_mud() {
             // The pressure of every open-hole cell at this step

@@ -339,7 +339,7 @@ impl Driver<'_> {
             min_shoe_pressure_pa: finite(x.min_shoe_pressure.value),
             max_hole_bottom_pressure_pa: finite(x.max_hole_bottom_pressure.value),
             min_hole_bottom_pressure_pa: finite(x.min_hole_bottom_pressure.value),
-            trip_tank_change_m3: finite(x.trip_tank_change_m3),
+            trip_tank_change_m3: x.trip_tank_change_m3,
             extremes: x,
         }
     }
