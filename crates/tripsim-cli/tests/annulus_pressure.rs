@@ -218,8 +218,8 @@ fn trip_tank_change_of_a_stand_is_the_steel_pulled() {
     assert_eq!(arows.len(), 4);
     for pair in arows.chunks(2) {
         assert_eq!((pair[0][1].as_str(), pair[1][1].as_str()), ("min", "max"));
-        for k in 4..ah.len() {
-            assert!(value(&pair[1], k) > value(&pair[0], k), "{}", ah[k]);
+        for (k, name) in ah.iter().enumerate().skip(4) {
+            assert!(value(&pair[1], k) > value(&pair[0], k), "{name}");
         }
     }
     assert!(out.join("annulus_pressure.parquet").exists());

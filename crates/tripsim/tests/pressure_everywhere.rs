@@ -151,6 +151,7 @@ fn the_run_verdict_is_the_least_margin_of_every_cell_at_every_step() {
 /// - cell 329: 11.0 x 3500 - 2 x 3500 x 8.569/500 + 0.3 x 3508.569 = 39 509.72 ppg m =
 ///   46 427 712.1 Pa; mud 43 353 212.4 Pa: margin -3 074 499.7 Pa;
 /// - cell 327 (3487.273 m TVD): -3 044 564.4 Pa.
+///
 /// Cell 328 is critical; the shoe (3000 m MD) keeps a positive margin. The old check
 /// evaluates at the profile's rows, 3513.369 m, not a cell.
 #[test]
