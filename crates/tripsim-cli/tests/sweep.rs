@@ -47,8 +47,22 @@ fn parquet_equals_csv(parquet: &Path, csv: &Path) -> Vec<(String, String, Vec<f6
     assert_eq!(pq.len(), csv.len());
     for ((name, _, values), (header, texts)) in pq.iter().zip(&csv) {
         assert_eq!(name, header);
-        let from_csv: Vec<f64> = texts.iter().map(|t| t.parse().unwrap()).collect();
-        assert_eq!(values, &from_csv, "{name}");
+        // An empty CSV field is a value the run does not have: NaN in Parquet.
+        let from_csv: Vec<f64> = texts
+            .iter()
+            .map(|t| {
+                if t.is_empty() {
+                    f64::NAN
+                } else {
+                    t.parse().unwrap()
+                }
+            })
+            .collect();
+        let same = |a: &f64, b: &f64| a == b || (a.is_nan() && b.is_nan());
+        assert!(
+            values.len() == from_csv.len() && values.iter().zip(&from_csv).all(|(a, b)| same(a, b)),
+            "{name}"
+        );
     }
     pq
 }
@@ -154,8 +168,22 @@ fn distributed_force_map_as_parquet() {
     );
     for ((name, _, values), (header, texts)) in pq.iter().zip(&csv) {
         assert_eq!(name, header);
-        let from_csv: Vec<f64> = texts.iter().map(|t| t.parse().unwrap()).collect();
-        assert_eq!(values, &from_csv, "{name}");
+        // An empty CSV field is a value the run does not have: NaN in Parquet.
+        let from_csv: Vec<f64> = texts
+            .iter()
+            .map(|t| {
+                if t.is_empty() {
+                    f64::NAN
+                } else {
+                    t.parse().unwrap()
+                }
+            })
+            .collect();
+        let same = |a: &f64, b: &f64| a == b || (a.is_nan() && b.is_nan());
+        assert!(
+            values.len() == from_csv.len() && values.iter().zip(&from_csv).all(|(a, b)| same(a, b)),
+            "{name}"
+        );
     }
 }
 
