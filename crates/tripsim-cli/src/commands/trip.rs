@@ -5,6 +5,7 @@ use super::input::Input;
 use crate::figures::trip_figures;
 use crate::terminal::progress::Counter;
 use crate::terminal::trip_table::table;
+use crate::write::annulus_files;
 use crate::write::folder::{write_dir_atomically, Target};
 use crate::write::parquet::Format;
 use crate::write::trip_files::{trace_columns, write_stands, write_summary, write_trace};
@@ -63,6 +64,9 @@ pub fn trip(
         write_stands(&dir.join("stands.csv"), &run)?;
         if format != Format::Parquet {
             write_trace(&dir.join("trace.csv"), &run.trace)?;
+            if let Some(env) = &run.annulus {
+                annulus_files::write_trip_csv(&dir.join("annulus_pressure.csv"), env)?;
+            }
         }
         if format != Format::Csv {
             crate::write::parquet::write_table(
@@ -73,6 +77,15 @@ pub fn trip(
                 &dir.join("trace.parquet"),
                 &trace_columns(&run.trace),
             )?;
+            if let Some(env) = &run.annulus {
+                crate::write::parquet::write_table(
+                    &dir.join("annulus_pressure.parquet"),
+                    &annulus_files::trip_columns(env),
+                )?;
+            }
+        }
+        if let Some(env) = &run.annulus {
+            crate::figures::pressure_map::write_trip_map(dir, env)?;
         }
         write_summary(&dir.join("summary.json"), &scenario, &run)?;
         crate::write::report::write_trip_report(dir, &name, &scenario, &run)?;
@@ -84,10 +97,18 @@ pub fn trip(
         Format::Parquet => "stands.csv, stands.parquet, trace.parquet",
         Format::Both => "stands.csv, trace.csv, stands.parquet, trace.parquet",
     };
+    let annulus = match (&run.annulus, format) {
+        (None, _) => "",
+        (Some(_), Format::Csv) => ", annulus_pressure.csv, pressure_map.png",
+        (Some(_), Format::Parquet) => ", annulus_pressure.parquet, pressure_map.png",
+        (Some(_), Format::Both) => {
+            ", annulus_pressure.csv, annulus_pressure.parquet, pressure_map.png"
+        }
+    };
     super::wrote(
         out,
         &format!(
-            "{tables}, summary.json, hook_load, trip_schedule, broomstick, emw, trip_speed, {} .png/.svg",
+            "{tables}, summary.json, hook_load, trip_schedule, broomstick, emw, trip_speed, {} .png/.svg{annulus}",
             zoom_files.join(", ")
         ),
         written,
