@@ -10,19 +10,43 @@ use std::path::Path;
 use tripsim::sim::annulus_map::{AnnulusPressureMap, TripAnnulusEnvelope};
 use tripsim::study::sweep::{Cell, Column};
 
-/// The name of the column of the cell at `depth_m` ([`tripsim::units::output_key`]).
-pub(crate) fn cell_column(depth_m: f64) -> String {
-    tripsim::units::output_key(&format!("pressure_at_{}m_pa", number(depth_m)))
+/// The name of the column of the cell at `depth_m` ([`tripsim::units::output_key`]):
+/// `pressure_at_<depth>m_Pa`, in field units `pressure_at_<depth>ft_psi` (as
+/// string_force.csv's `force_at_<depth>ft_klbf`), and the SI value of one unit of it.
+pub(crate) fn cell_column(depth_m: f64) -> (String, f64) {
+    let (depth_unit, length) = match crate::shown::key("x_m") {
+        (k, f) if k.ends_with("_ft") => ("ft", f),
+        (_, f) => ("m", f),
+    };
+    let (pressure_key, pressure) = crate::shown::key("x_Pa");
+    let suffix = pressure_key.trim_start_matches("x_");
+    (
+        tripsim::units::output_key(&format!(
+            "pressure_at_{}{depth_unit}_{}",
+            number(depth_m / length),
+            suffix.to_lowercase()
+        )),
+        pressure,
+    )
 }
 
 fn depth_columns(depths_m: &[f64], value: impl Fn(usize) -> Vec<Cell>) -> Vec<Column> {
     depths_m
         .iter()
         .enumerate()
-        .map(|(i, z)| Column {
-            name: cell_column(*z),
-            unit: "Pa".into(),
-            cells: value(i),
+        .map(|(i, z)| {
+            let (name, factor) = cell_column(*z);
+            Column {
+                name,
+                unit: if factor == 1.0 { "Pa" } else { "psi" }.into(),
+                cells: value(i)
+                    .into_iter()
+                    .map(|c| match c {
+                        Cell::Number(v) => Cell::Number(v / factor),
+                        t => t,
+                    })
+                    .collect(),
+            }
         })
         .collect()
 }
@@ -88,9 +112,12 @@ pub(crate) fn write_run_csv(path: &Path, map: &AnnulusPressureMap) -> Result<()>
         std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
     let mut out = std::io::BufWriter::new(file);
     let mut line = String::from("t_s");
+    let mut factor = 1.0;
     for z in &map.depths_m {
         line.push(',');
-        line.push_str(&cell_column(*z));
+        let (name, f) = cell_column(*z);
+        line.push_str(&name);
+        factor = f;
     }
     line.push('\n');
     let io = |e| anyhow::anyhow!("cannot write {}: {e}", path.display());
@@ -100,7 +127,7 @@ pub(crate) fn write_run_csv(path: &Path, map: &AnnulusPressureMap) -> Result<()>
         push_number(&mut line, *t);
         for p in row {
             line.push(',');
-            push_number(&mut line, *p);
+            push_number(&mut line, *p / factor);
         }
         line.push('\n');
         std::io::Write::write_all(&mut out, line.as_bytes()).map_err(io)?;
