@@ -329,15 +329,16 @@ fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<
             .zip(&drag)
             .map(|(&d, &m)| (d, (static_loads(s, d, *f).slack_off_n - m) * kn))
             .collect();
+        let f_name = friction_name(s, *f);
         broom.push(series(
             pu,
-            &format!("pick-up, friction {f:.2}, mud drag at cruise"),
+            &format!("pick-up, friction {f_name}, mud drag at cruise"),
             color,
             Style::Dashed,
         ));
         broom.push(series(
             so,
-            &format!("slack-off, friction {f:.2}, mud drag at cruise"),
+            &format!("slack-off, friction {f_name}, mud drag at cruise"),
             color,
             Style::Line,
         ));
@@ -353,13 +354,13 @@ fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<
     };
     broom.push(series(
         no_drag(true),
-        &format!("static pick-up, friction {mu:.2}, no mud drag"),
+        &format!("static pick-up, friction {}, no mud drag", friction_name(s, mu)),
         GREY,
         Style::Dashed,
     ));
     broom.push(series(
         no_drag(false),
-        &format!("static slack-off, friction {mu:.2}, no mud drag"),
+        &format!("static slack-off, friction {}, no mud drag", friction_name(s, mu)),
         GREY,
         Style::Dots,
     ));
@@ -379,6 +380,21 @@ fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<
         x_label: "bit depth [m]",
         y_label: "hook load [kN]",
         series: broom,
+    }
+}
+
+/// The broomstick's name of the friction `f` of [`static_loads`]: the factor itself in a
+/// straight hole, along a survey the cased/open-hole pair it scales (`friction.cased`,
+/// `friction.open_hole` times f / `friction.kinetic`).
+fn friction_name(s: &Scenario, f: f64) -> String {
+    let k = s.friction.kinetic_coefficient;
+    match &s.well.survey {
+        Some(_) if k > 0.0 => format!(
+            "cased/open {:.2}/{:.2}",
+            s.friction.cased_coefficient * f / k,
+            s.friction.open_hole_coefficient * f / k
+        ),
+        _ => format!("{f:.2}"),
     }
 }
 

@@ -475,7 +475,6 @@ pub fn build(s: DrillingSystem<'_>, mesh: Mesh) -> Result<StringModel, Distribut
     let g = crate::GRAVITY_M_S2;
     let bf = buoyancy_factor(s.mud.density_kg_m3, s.string.steel_density_kg_m3);
     let inc = s.well.inclination_rad;
-    let cos_i = inc.cos();
     let parts = parts(s);
     let annulus = annular_sections(s.well, s.string);
     let layout = Layout::new(&parts, &annulus, mesh)?;
@@ -484,17 +483,60 @@ pub fn build(s: DrillingSystem<'_>, mesh: Mesh) -> Result<StringModel, Distribut
     let top_mass_kg = s.rig.travelling_mass_kg();
     let (node_mass_kg, point_weight_n, sections) =
         masses_and_sections(&parts, &layout, top_mass_kg, bf);
+    // The path at every node: the straight hole's MD cos I, or the survey's TVD and
+    // inclination by minimum curvature.
+    let survey = s.well.survey.as_ref();
+    if survey.is_some() && s.mud.transient {
+        return Err(DistributedError::InvalidMesh(
+            "mud.transient: the transient mud model takes one straight hole (one \
+             inclination for its hydrostatic column); along a survey the string runs with the \
+             mud tables (mud.transient = false)"
+                .into(),
+        ));
+    }
+    let (node_vertical_depth_m, node_inclination_rad): (Vec<f64>, Vec<f64>) = match survey {
+        None => (
+            layout.node_depth_m.iter().map(|z| z * inc.cos()).collect(),
+            vec![inc; n],
+        ),
+        Some(sv) => layout
+            .node_depth_m
+            .iter()
+            .map(|&z| {
+                let p = sv.at(z);
+                (p.tvd_m(), p.inclination_rad())
+            })
+            .unzip(),
+    };
+    let cos_i = node_inclination_rad[n - 1].cos();
+    let node_cos: Vec<f64> = match survey {
+        None => vec![cos_i; n],
+        Some(_) => node_inclination_rad.iter().map(|i| i.cos()).collect(),
+    };
 
-    // Weights along the hole and the static forces.
-    let element_weight_n: Vec<f64> = layout
-        .element_mass_kg
-        .iter()
-        .map(|m| m * g * bf * cos_i)
-        .collect();
+    // Weights along the hole and the static forces. Along a survey an element's buoyed
+    // weight along the hole is m g bf (TVD_below - TVD_above) / h: the integral of
+    // w cos I over its length (dTVD/ds = cos I), exact on any path.
+    let element_weight_n: Vec<f64> = match survey {
+        None => layout
+            .element_mass_kg
+            .iter()
+            .map(|m| m * g * bf * cos_i)
+            .collect(),
+        Some(_) => (0..ne)
+            .map(|e| {
+                layout.element_mass_kg[e]
+                    * g
+                    * bf
+                    * ((node_vertical_depth_m[e + 1] - node_vertical_depth_m[e])
+                        / layout.element_length_m[e])
+            })
+            .collect(),
+    };
     let mut below = vec![0.0; n];
     let mut acc = 0.0;
     for i in (0..n).rev() {
-        acc += point_weight_n[i] * cos_i;
+        acc += point_weight_n[i] * node_cos[i];
         if i < ne {
             acc += element_weight_n[i];
         }
@@ -516,6 +558,18 @@ pub fn build(s: DrillingSystem<'_>, mesh: Mesh) -> Result<StringModel, Distribut
     // 4 tau_y/(D_h - D_p) and the exact laminar yield-stress flow
     // ([`SwabModel::for_dynamics`]), as in the two-mass model.
     let mut contact = dry_contacts(s, &layout, &point_weight_n, bf);
+    let survey_contact = survey.map(|sv| {
+        crate::model::survey_contact::survey_contact(
+            s,
+            sv,
+            &layout.node_depth_m,
+            &layout.element_mass_kg,
+            &point_weight_n,
+            &element_static_force_n,
+            bf,
+            &mut contact,
+        )
+    });
     let swab = SwabModel::for_dynamics(&annulus, &s.mud.swab_settings(s.string.end));
     let node_face_area_m2 = mud_contacts(s, &layout, &annulus, &sections, &swab, &mut contact);
     let mut mud = mud_forces(s, &annulus, &layout.counts, swab);
@@ -537,10 +591,14 @@ pub fn build(s: DrillingSystem<'_>, mesh: Mesh) -> Result<StringModel, Distribut
 
     let pipe_mass_kg = parts[0].mass_kg;
     let hoist = hoist(s, static_hook_load_n, top_mass_kg + pipe_mass_kg / 3.0);
-    let node_vertical_depth_m = layout.node_depth_m.iter().map(|z| z * cos_i).collect();
+    let bit_md = layout.node_depth_m[n - 1];
+    let bit_tvd_offset_m = match survey {
+        None => 0.0,
+        Some(_) => node_vertical_depth_m[n - 1] - bit_md * cos_i,
+    };
     Ok(StringModel {
         node_vertical_depth_m,
-        node_inclination_rad: vec![inc; n],
+        node_inclination_rad,
         node_mass_kg,
         node_contact: contact,
         node_face_area_m2,
@@ -552,7 +610,7 @@ pub fn build(s: DrillingSystem<'_>, mesh: Mesh) -> Result<StringModel, Distribut
         element_annular_section: layout.element_annular_section,
         element_shear_area_m2: layout.element_shear_area_m2,
         sections,
-        pipe_top_static_force_n: below[0] - point_weight_n[0] * cos_i,
+        pipe_top_static_force_n: below[0] - point_weight_n[0] * node_cos[0],
         pipe_bottom_static_force_n: below[pipe_elements],
         pipe_elements,
         top_mass_kg,
@@ -562,6 +620,8 @@ pub fn build(s: DrillingSystem<'_>, mesh: Mesh) -> Result<StringModel, Distribut
         structural: StructuralDamping::fit(s.damping.loss_factor),
         kelvin_voigt_time_s: s.damping.kelvin_voigt_time_s,
         cos_inclination: cos_i,
+        bit_tvd_offset_m,
+        survey_contact,
         hole_depth_m: s.well.hole_depth_m,
         crown_to_block_m: s.rig.line.crown_to_block_m,
         node_depth_m: layout.node_depth_m,

@@ -35,6 +35,7 @@
 //!   ([`crate::rig::hoisting::Hoist`]); replaceable between advances of the simulator.
 
 pub mod builder;
+pub mod survey_contact;
 pub mod table;
 
 use crate::mud::swab::SwabModel;
@@ -130,6 +131,55 @@ pub struct MudForces {
     pub transient: Option<crate::mud::transient::TransientMud>,
 }
 
+/// The soft-string wall contact of every node along a survey, from the live tension
+/// (Johancsik, Friesen & Dawson 1984, SPE-11380, in the vector form of
+/// [`crate::string::torque_drag`]). Node i's wall normal force is
+///
+/// ```text
+/// N_i = | T_i dt_i + b_i |,     dt_i = t(below) - t(above),     b_i = int w (g - (g.t) t) ds
+/// ```
+///
+/// with T_i the node's tension (static plus the elements' dynamic forces of the step), dt_i
+/// the change of the path's unit tangent across the node's share of the string (from the
+/// middle of the element above to the middle of the one below: the tension's curvature
+/// term T kappa n ds, pointing to the centre of the bend) and b_i the buoyed weight's
+/// part normal to the hole over the same share. Tension in a build pulls the string to the
+/// high side, the weight lays it on the low side: the two subtract. The kinetic friction
+/// mu_k N_i = sqrt(aa T^2 + 2 ab T + bb) with the coefficients below (mu_k folded in), the
+/// static one `static_ratio` times it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SurveyContact {
+    /// Static (rest) tension at each node, N.
+    pub static_tension_n: Vec<f64>,
+    /// mu_k^2 |dt|^2, mu_k^2 dt . b (N) and mu_k^2 |b|^2 (N^2) per node.
+    pub aa: Vec<f64>,
+    pub ab_n: Vec<f64>,
+    pub bb_n2: Vec<f64>,
+    /// Kinetic friction factor of each node (`friction.cased` above the shoe,
+    /// `friction.open_hole` below; a node's share across the shoe by length).
+    pub kinetic_coefficient: Vec<f64>,
+    /// friction.static / friction.kinetic: the static limit over the kinetic force.
+    pub static_ratio: f64,
+    /// The kinetic wall force at rest (static tension), in [`NodeContact::wall_kinetic_n`]
+    /// too, N.
+    pub rest_kinetic_n: Vec<f64>,
+}
+
+impl SurveyContact {
+    /// The kinetic wall force mu_k N at node `i` under the tension `tension_n`, N.
+    pub fn kinetic_wall_n(&self, i: usize, tension_n: f64) -> f64 {
+        wall_kinetic(self.aa[i], self.ab_n[i], self.bb_n2[i], tension_n)
+    }
+}
+
+/// mu_k N = sqrt(aa T^2 + 2 ab T + bb) (the squared norm of mu_k (T dt + b), never below
+/// zero but by rounding).
+#[inline(always)]
+pub fn wall_kinetic(aa: f64, ab: f64, bb: f64, tension_n: f64) -> f64 {
+    let q = (aa * tension_n + 2.0 * ab) * tension_n + bb;
+    q.max(0.0).sqrt()
+}
+
 /// One string section (drill pipe, a BHA section) as meshed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct StringSection {
@@ -186,6 +236,14 @@ pub struct StringModel {
     pub kelvin_voigt_time_s: f64,
     /// Mud density and cos(inclination) for the hydrostatic pressure at the bit.
     pub cos_inclination: f64,
+    /// The bit's TVD at rest less its MD times [`Self::cos_inclination`] (the bit's own
+    /// inclination along a survey; exactly 0 in a straight hole): the bit's TVD at a
+    /// displacement y is (MD - y) cos I + this, to first order in y, m.
+    pub bit_tvd_offset_m: f64,
+    /// Along a survey: the soft-string wall contact of every node from the live tension
+    /// ([`SurveyContact`]); `None` in a straight hole (the wall's normal force W sin I at
+    /// rest in [`NodeContact`]).
+    pub survey_contact: Option<SurveyContact>,
     /// Measured depth of the bottom of the hole: the bit may not pass it (the model has no
     /// contact with the rock), m.
     pub hole_depth_m: f64,

@@ -76,12 +76,51 @@ impl ScenarioFile {
             ));
         }
         if self.well.survey.is_some() {
-            return Err(ScenarioError::new(
-                "well.survey",
-                "the string's dynamics (run, trip, modes, sweep) take a straight hole at \
-                 `well.inclination`; a well along a survey is computed by `tripsim drag` \
-                 (static torque and drag) and `tripsim check`",
-            ));
+            // Along a survey the string runs on the explicit string simulator, with the
+            // soft-string wall contact of every node from the live tension.
+            if matches!(self.model, crate::scenario::ModelKind::TwoMass) {
+                return Err(ScenarioError::new(
+                    "model.kind",
+                    "\"two-mass\" (the default without a [model] table) takes a straight hole \
+                     at `well.inclination`; along `well.survey` give [model] kind = \
+                     \"distributed\" (the finite-element string) or kind = \"coarse\"",
+                ));
+            }
+            if self.mud.transient {
+                return Err(ScenarioError::new(
+                    "mud.transient",
+                    "true along `well.survey`: the transient mud model takes one straight hole \
+                     (one inclination for its hydrostatic column); the string runs with the mud \
+                     tables (mud.transient = false)",
+                ));
+            }
+            for (given, key) in [
+                (self.well.pore_pressure_emw_kg_m3.is_some(), "well.pore_pressure"),
+                (
+                    self.well.fracture_pressure_emw_kg_m3.is_some(),
+                    "well.fracture_pressure",
+                ),
+                (!self.well.pressure_profile.is_empty(), "well.pressure_profile"),
+            ] {
+                if given {
+                    return Err(ScenarioError::new(
+                        key,
+                        "given along `well.survey`: the runs' and trips' window checks take the \
+                         open hole's hydrostatic column per measured metre of a straight hole; \
+                         along a survey the string's dynamics run without a window (leave the \
+                         pore and fracture pressures out)",
+                    ));
+                }
+            }
+            if let Some(f) = &self.friction {
+                if f.normal_force != crate::string::friction::NormalForceModel::Inclination {
+                    return Err(ScenarioError::new(
+                        "friction.normal_force",
+                        "\"drag_factor\" along `well.survey`: the wall's normal force follows the \
+                         survey and the live tension (soft string); give \"inclination\"",
+                    ));
+                }
+            }
         }
         let missing = "checked above";
         let s = Scenario {

@@ -147,6 +147,10 @@ impl Simulator {
             wide: wide_vectors_available(),
             transient,
             transient_force: vec![0.0; n],
+            survey_wall: model
+                .survey_contact
+                .as_ref()
+                .map(|c| Box::new(super::survey_wall::SurveyWall::new(c))),
             model,
         })
     }

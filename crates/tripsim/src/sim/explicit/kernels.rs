@@ -273,3 +273,63 @@ pub(super) fn project(
         }
     }
 }
+
+/// The soft-string wall contact of every node along a survey from the live tension
+/// ([`crate::model::SurveyContact`]): with the node's tension T = T0 + (f_above +
+/// f_below)/2 (the padded dynamic element forces of the step), the kinetic wall force
+/// F = sqrt(aa T^2 + 2 ab T + bb) = mu_k N, and the contact limits of the step: the node's
+/// own (guide, mud, the wall at rest `rest_k`) with the wall's rest part replaced by the
+/// live one, the static part `ratio` times the kinetic; `base` holds the node's static
+/// and kinetic limits, dry static limit, inverse mass and pressure share of a sliding node
+/// (`pk`, per newton of its kinetic force), `out` the step's static and kinetic limits,
+/// kinetic velocity change, dry static limit and sliding pressure share. Branch-free, every slice its own
+/// argument: the compiler vectorises it (square roots and divisions four at a time on
+/// AVX2).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(super) fn survey_wall_pass(
+    dt: f64,
+    ratio: f64,
+    force: &[f64],
+    t0: &[f64],
+    aa: &[f64],
+    ab: &[f64],
+    bb: &[f64],
+    rest_k: &[f64],
+    base: [&[f64]; 5],
+    out: [&mut [f64]; 5],
+) {
+    let len = t0.len();
+    let (f_above, f_below) = (&force[..len], &force[1..=len]);
+    let (aa, ab, bb, rest_k) = (&aa[..len], &ab[..len], &bb[..len], &rest_k[..len]);
+    let [lim_s, lim_k, dry_s, inv_mass, pk] = base;
+    let (lim_s, lim_k, dry_s, inv_mass, pk) = (
+        &lim_s[..len],
+        &lim_k[..len],
+        &dry_s[..len],
+        &inv_mass[..len],
+        &pk[..len],
+    );
+    let [o_s, o_k, o_slip, o_dry, o_pc] = out;
+    let (o_s, o_k, o_slip, o_dry, o_pc) = (
+        &mut o_s[..len],
+        &mut o_k[..len],
+        &mut o_slip[..len],
+        &mut o_dry[..len],
+        &mut o_pc[..len],
+    );
+    for i in 0..len {
+        let t = t0[i] + 0.5 * (f_above[i] + f_below[i]);
+        let q = (aa[i] * t + 2.0 * ab[i]) * t + bb[i];
+        let dk = q.max(0.0).sqrt() - rest_k[i];
+        let k = lim_k[i] + dk;
+        let pk = pk[i] * lim_k[i];
+        o_s[i] = lim_s[i] + ratio * dk;
+        o_k[i] = k;
+        o_dry[i] = dry_s[i] + ratio * dk;
+        o_slip[i] = dt * k * inv_mass[i];
+        // The mud's share of a sliding node's contact force: its pressure per newton of
+        // the mud's yield force times that force (`pk`) over the whole kinetic force.
+        o_pc[i] = if k > 0.0 { pk / k } else { 0.0 };
+    }
+}

@@ -110,6 +110,7 @@ mod advance;
 mod construct;
 mod kernels;
 mod step;
+mod survey_wall;
 
 use crate::model::StringModel;
 #[cfg(doc)]
@@ -292,6 +293,8 @@ pub struct Simulator {
     /// applied in the next (module documentation, "Transient mud").
     transient: Option<Box<crate::mud::transient::TransientMud>>,
     transient_force: Vec<f64>,
+    /// Along a survey: the wall's contact limits from the live tension, every step.
+    survey_wall: Option<Box<survey_wall::SurveyWall>>,
 }
 
 #[cfg(test)]

@@ -115,6 +115,8 @@ impl Simulator {
         } else {
             0.0
         };
+        // Along a survey: the wall's limits from this step's tension.
+        self.survey_wall_step();
         // 2. Mud: drops and shear, then the pressure on the faces.
         let mud = self.mud_forces::<CLOSED, ROOT>(ext0);
         // 3. Nodes, then the bit.
@@ -198,6 +200,10 @@ impl Simulator {
         let last = n - 1;
         let sc = &mut self.scratch;
         let nc = &self.node;
+        let (lim_s, slip_dv, dry_s, pc_k) = match self.survey_wall.as_deref() {
+            Some(w) => (&w.lim_s, &w.slip_dv, &w.dry_s, &w.pc_k),
+            None => (&nc.lim_s, &nc.slip_dv, &nc.dry_s, &nc.pc_k),
+        };
         node_pass::<KV>(
             self.dt,
             &sc.force[..n],
@@ -206,11 +212,11 @@ impl Simulator {
             &sc.extra[..last],
             &nc.inv_mass[..last],
             &nc.mass_per_dt[..last],
-            &nc.lim_s[..last],
-            &nc.slip_dv[..last],
-            &nc.dry_s[..last],
+            &lim_s[..last],
+            &slip_dv[..last],
+            &dry_s[..last],
             &nc.pc_s[..last],
-            &nc.pc_k[..last],
+            &pc_k[..last],
             &mut self.u[..last],
             &mut self.v[..last],
             &mut self.r[..last],
@@ -241,11 +247,22 @@ impl Simulator {
         let on_bottom = vbo == 0.0
             && m.hole_depth_m - (m.bit_depth_m() - self.u[last]) <= BIT_DEPTH_ALLOWANCE_M;
         let nc = &self.node;
+        // Along a survey the wall's limits of this step ([`Simulator::survey_wall_step`]).
+        let (lim_s, lim_k, slip_dv, dry_s, pc_k) = match self.survey_wall.as_deref() {
+            Some(w) => (w.lim_s[last], w.lim_k[last], w.slip_dv[last], w.dry_s[last], w.pc_k[last]),
+            None => (
+                nc.lim_s[last],
+                nc.lim_k[last],
+                nc.slip_dv[last],
+                nc.dry_s[last],
+                nc.pc_k[last],
+            ),
+        };
         let vs_bit = vbo + dt * f_bit * nc.inv_mass[last];
         let mut rock = 0.0;
         let (vbn, ri) = if on_bottom && vs_bit < 0.0 {
             let hold = -vs_bit * nc.mass_per_dt[last];
-            let contact = hold.min(nc.lim_s[last]);
+            let contact = hold.min(lim_s);
             rock = hold - contact;
             (0.0, contact)
         } else {
@@ -253,18 +270,18 @@ impl Simulator {
                 vbo,
                 vs_bit,
                 nc.mass_per_dt[last],
-                nc.lim_s[last],
-                nc.lim_k[last],
-                nc.slip_dv[last],
+                lim_s,
+                lim_k,
+                slip_dv,
             )
         };
         let vc = 0.5 * (vbo + vbn);
         sums.contact_power += ri * vc;
         sums.other_power += f_oth * vc;
         sums.contact_pressure += if vbn == 0.0 {
-            mud_share_at_rest(ri, nc.dry_s[last]) * nc.pc_s[last]
+            mud_share_at_rest(ri, dry_s) * nc.pc_s[last]
         } else {
-            ri * nc.pc_k[last]
+            ri * pc_k
         };
         self.rock_n = rock;
         self.r[last] = ri;
@@ -319,7 +336,7 @@ impl Simulator {
         } else {
             (m.mud.inertial_pa_s2_m * ay).clamp(-bound, bound)
         };
-        let tvd = (m.bit_depth_m() - y) * m.cos_inclination;
+        let tvd = (m.bit_depth_m() - y) * m.cos_inclination + m.bit_tvd_offset_m;
         let hydrostatic = m.mud.density_kg_m3 * crate::GRAVITY_M_S2 * tvd;
         let bhp = hydrostatic + friction_pressure_pa + inertial_pressure_pa;
         // The model's validity at this instant: the bit and the block first (they do not

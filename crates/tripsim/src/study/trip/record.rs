@@ -168,6 +168,9 @@ pub struct TripRecorder {
     pub window: FormationWindow,
     pub share: PressureShare,
     pub cos_inclination: f64,
+    /// The well's survey, if it has one: the bit's TVD along it (else MD times
+    /// [`Self::cos_inclination`]).
+    pub survey: Option<crate::well::survey::Survey>,
     /// Rows every `output_interval_s` of trip time.
     pub output_interval_s: f64,
     next_row_s: f64,
@@ -199,6 +202,14 @@ struct Row {
 }
 
 impl TripRecorder {
+    /// True vertical depth of the measured depth `md_m`: along the survey, or MD cos I.
+    fn tvd_m(&self, md_m: f64) -> f64 {
+        match &self.survey {
+            Some(s) => s.tvd_at(md_m),
+            None => md_m * self.cos_inclination,
+        }
+    }
+
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         output_interval_s: f64,
@@ -229,6 +240,7 @@ impl TripRecorder {
             window,
             share,
             cos_inclination,
+            survey: None,
             output_interval_s,
             next_row_s: 0.0,
             extremes: StandExtremes::default(),
@@ -305,8 +317,12 @@ impl TripRecorder {
     /// the bottom-hole pressure is the hydrostatic rho g TVD and the EMW the mud's density.
     /// Rows over a rest before anything moves (the first connection of a trip in) show it.
     pub fn start_at_rest(&mut self, bit_depth_m: f64, hook_load_n: f64) {
-        let tvd = bit_depth_m * self.cos_inclination;
-        let bhp_pa = self.level_pa_per_m * bit_depth_m;
+        let tvd = self.tvd_m(bit_depth_m);
+        // The full column: rho g TVD (the level's gradient is rho g cos I at the surface).
+        let bhp_pa = match &self.survey {
+            None => self.level_pa_per_m * bit_depth_m,
+            Some(_) => self.level_pa_per_m / self.cos_inclination * tvd,
+        };
         self.last_row = Row {
             bit_depth_m,
             hook_load_n,
@@ -372,7 +388,7 @@ impl Recorder<Simulator> for TripRecorder {
         // Drilling-line work: hook load times the block's travel over the step.
         self.line_work_j += (hook * i.vx_m_s).abs() * dt;
         let bit_depth = m.bit_depth_m() - i.y_m;
-        let tvd = bit_depth * self.cos_inclination;
+        let tvd = self.tvd_m(bit_depth);
         let level = self.level_m(i.y_m);
         let bhp = i.bottom_hole_pressure_pa - level * self.level_pa_per_m;
         let emw = bhp / (GRAVITY_M_S2 * tvd);

@@ -111,6 +111,9 @@ pub fn static_loads(s: &Scenario, bit_depth_m: f64, friction: f64) -> StaticLoad
     let bha_kg: f64 = st.bha.iter().map(|b| b.mass_kg).sum();
     let mass = st.pipe_mass_per_length_kg_m * (bit_depth_m - bha_m) + bha_kg;
     let buoyed_weight_n = mass * g * bf;
+    if let Some(survey) = &s.well.survey {
+        return survey_static_loads(s, survey, bit_depth_m, friction, buoyed_weight_n);
+    }
     let inc = s.well.inclination_rad;
     let axial_weight_n = buoyed_weight_n * inc.cos();
     let wall_friction_n =
@@ -127,6 +130,81 @@ pub fn static_loads(s: &Scenario, bit_depth_m: f64, friction: f64) -> StaticLoad
         hanging_n,
         pick_up_n: hanging_n + wall_friction_n + guide_friction_n,
         slack_off_n: hanging_n - wall_friction_n - guide_friction_n,
+    }
+}
+
+/// [`static_loads`] along a survey: the static soft-string calculator
+/// ([`crate::string::torque_drag`]) with the scenario's friction factors in the casing and
+/// the open hole (`friction.cased`, `friction.open_hole`) scaled by `friction` over
+/// `friction.kinetic` (the plan's call, `friction` = `friction.kinetic`: the pair itself; 0:
+/// none). The axial weight is the hanging string's tension at the surface (the buoyed
+/// weight along the path, W_b per length times TVD), the wall friction the pick-up's
+/// surface tension less it; the slack-off takes its own (smaller, by the capstan effect)
+/// surface tension.
+fn survey_static_loads(
+    s: &Scenario,
+    survey: &crate::well::survey::Survey,
+    bit_depth_m: f64,
+    friction: f64,
+    buoyed_weight_n: f64,
+) -> StaticLoads {
+    use crate::string::torque_drag::{tension_profile, Hole, Motion, StringPart};
+    let g = GRAVITY_M_S2;
+    let st = &s.string;
+    let g_bf = g * buoyancy_factor(s.mud.density_kg_m3, st.steel_density_kg_m3);
+    let mut parts = vec![StringPart {
+        length_m: bit_depth_m - st.bha_length_m(),
+        buoyed_weight_n_m: st.pipe_mass_per_length_kg_m * g_bf,
+        outer_diameter_m: st.pipe_outer_diameter_m,
+    }];
+    parts.extend(st.bha.iter().filter(|b| b.length_m > 0.0).map(|b| StringPart {
+        length_m: b.length_m,
+        buoyed_weight_n_m: b.mass_kg / b.length_m * g_bf,
+        outer_diameter_m: b.outer_diameter_m,
+    }));
+    let scale = if s.friction.kinetic_coefficient > 0.0 {
+        friction / s.friction.kinetic_coefficient
+    } else {
+        0.0
+    };
+    let hole = |k: f64| Hole {
+        path: survey,
+        shoe_md_m: s.well.casing_shoe_depth_m,
+        cased_friction: k * s.friction.cased_coefficient,
+        open_hole_friction: k * s.friction.open_hole_coefficient,
+    };
+    let surface = |k: f64, motion: Motion| {
+        tension_profile(
+            &hole(k),
+            &parts,
+            motion,
+            0.0,
+            crate::study::drag::INTEGRATION_STEP_M,
+            f64::INFINITY,
+        )
+        .surface_tension_n()
+    };
+    let axial_weight_n = surface(0.0, Motion::PickUp);
+    let (pick, slack) = if scale > 0.0 {
+        (
+            surface(scale, Motion::PickUp),
+            surface(scale, Motion::SlackOff),
+        )
+    } else {
+        (axial_weight_n, axial_weight_n)
+    };
+    let guide_friction_n = s.rig.guide_kinetic_coefficient * s.rig.guide_normal_force_n;
+    let block_weight_n = block_mass_kg(s) * g;
+    let hanging_n = block_weight_n + axial_weight_n;
+    StaticLoads {
+        buoyed_weight_n,
+        axial_weight_n,
+        wall_friction_n: pick - axial_weight_n,
+        guide_friction_n,
+        block_weight_n,
+        hanging_n,
+        pick_up_n: hanging_n + (pick - axial_weight_n) + guide_friction_n,
+        slack_off_n: block_weight_n + slack - guide_friction_n,
     }
 }
 

@@ -274,7 +274,11 @@ impl<'a> Driver<'a> {
         let ls = trip.stand_length_m;
         let e = block_efficiency(s.rig.line.sheave_efficiency, s.rig.line.lines_strung);
         let well = &s.well;
-        let cos_i = well.inclination_rad.cos();
+        // The level's column at the surface: along a survey its inclination there.
+        let cos_i = match &well.survey {
+            None => well.inclination_rad.cos(),
+            Some(sv) => sv.inclination_at(0.0).cos(),
+        };
         let first_speed = p.stands.first().map_or(0.0, |sp| sp.cruise_speed_m_s);
         let mut rec = TripRecorder::new(
             trip.output_interval_s,
@@ -287,6 +291,7 @@ impl<'a> Driver<'a> {
             ls,
         );
         rec.sheave_efficiency = s.rig.line.sheave_efficiency;
+        rec.survey = well.survey.clone();
         let model = build(s, tm.mesh, trip.from_m, s.mud.gel_strength_pa, 1)?;
         let dt = tm.step_for(&model);
         let mut sim = Simulator::new(model, dt).map_err(|source| TripError::Simulation {
