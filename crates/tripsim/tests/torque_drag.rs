@@ -228,22 +228,29 @@ fn bad_surveys_are_refused_naming_the_key() {
     assert_eq!(e.key, "friction.open_hole");
 }
 
-/// The string's dynamics and the steady surge/swab take a straight hole only: they refuse
-/// a survey by name instead of computing the wrong well.
+/// The steady surge/swab and the two-mass model take a straight hole only: they refuse a
+/// survey by name instead of computing the wrong well (the explicit string simulator,
+/// `model.kind = "distributed"` or `"coarse"`, runs along it).
 #[test]
 fn straight_hole_commands_refuse_a_survey() {
     let f = build_hold(&[]).unwrap();
-    let all_tables = format!(
-        "{BUILD_HOLD}\n[damping]\nviscous_coefficient = 0\nloss_factor = 0.0075\n\
-         [hoist]\nmode = \"block_speed\"\nstart = 1\nspeed = 0.5\nramp_up = 2\nramp_down = 2\ntravel = 10\n\
-         [solver]\nduration = 10\noutput_interval = 0.1\ntolerance = 1e-8\n"
-    );
-    let run =
-        ScenarioFile::from_toml_str_with_files(&all_tables, &[], &|_| Some(Ok(SURVEY.to_string())))
-            .unwrap();
+    let run = f.clone();
     assert!(run.missing_run_tables().is_empty());
-    let e = run.clone().into_run().unwrap_err();
-    assert_eq!(e.key, "well.survey");
+    assert!(run.clone().into_run().is_ok());
+    for (set, key, says) in [
+        ("model.kind=\"two-mass\"", "model.kind", "two-mass"),
+        ("mud.transient=true", "mud.transient", "transient"),
+        (
+            "friction.normal_force=\"drag_factor\"",
+            "friction.normal_force",
+            "drag_factor",
+        ),
+        ("well.pore_pressure=\"9 ppg\"", "well.pore_pressure", "window"),
+    ] {
+        let e = build_hold(&[set]).unwrap().into_run().unwrap_err();
+        assert_eq!(e.key, key, "{set}: {e}");
+        assert!(e.reason.contains(says), "{set}: {e}");
+    }
     // check's document leaves the run's parts out and gives the drag.
     let doc = tripsim::study::check::document(&run).unwrap();
     assert!(doc.get("derived").is_none());

@@ -42,7 +42,7 @@ pub fn plan(spec: &SweepSpec) -> Result<Plan> {
 pub fn sweep(input: &Input, spec: &SweepSpec, out: Option<&Path>, allow_long: bool) -> Result<()> {
     let plan = plan(spec)?;
     let (base, name) = input.load()?;
-    let text = input.text()?;
+    let text = inline_survey(&input.text()?, &base)?;
     let cases = plan.cases()?;
     let one = tripsim::study::workload::run(&base)
         .map_err(|e| anyhow::anyhow!("invalid scenario {name}: {e}"))?;
@@ -118,6 +118,38 @@ pub fn sweep(input: &Input, spec: &SweepSpec, out: Option<&Path>, allow_long: bo
         );
     }
     Ok(())
+}
+
+/// The scenario's text with a survey file (`well.survey = "survey.csv"`, read beside the
+/// scenario) written in as `[[well.survey]]` rows in SI (the cases are built from the
+/// text, with no folder to read the file from); the text itself without one.
+fn inline_survey(text: &str, base: &tripsim::scenario::Scenario) -> Result<String> {
+    let Some(survey) = &base.well.survey else {
+        return Ok(text.to_string());
+    };
+    let mut doc: toml::Table = toml::from_str(text)?;
+    let Some(toml::Value::Table(well)) = doc.get_mut("well") else {
+        return Ok(text.to_string());
+    };
+    if !matches!(well.get("survey"), Some(toml::Value::String(_))) {
+        return Ok(text.to_string());
+    }
+    let rows = survey
+        .stations
+        .iter()
+        .map(|st| {
+            let mut row = toml::Table::new();
+            row.insert("md".into(), format!("{:e} m", st.md_m).into());
+            row.insert(
+                "inclination".into(),
+                format!("{:e} rad", st.inclination_rad).into(),
+            );
+            row.insert("azimuth".into(), format!("{:e} rad", st.azimuth_rad).into());
+            toml::Value::Table(row)
+        })
+        .collect();
+    well.insert("survey".into(), toml::Value::Array(rows));
+    Ok(toml::to_string(&doc)?)
 }
 
 fn describe(case: &Case, reason: &str) -> String {
