@@ -17,7 +17,12 @@ pub(crate) fn check(input: &Input, json: bool) -> Result<()> {
         }
         Err(_) => None,
     };
-    let derived = run.as_ref().map(|sc| sc.two_mass().report(sc.system()));
+    // The two-mass model's quantities are those of a straight hole: left out along a
+    // survey (as in `check --json`).
+    let derived = run
+        .as_ref()
+        .filter(|sc| sc.well.survey.is_none())
+        .map(|sc| sc.two_mass().report(sc.system()));
     let gel = tripsim::mud::envelope::gel_breaking(file.wellbore());
     // A trip is planned (and its work estimated) as `trip` would: what it would refuse,
     // `check` refuses.

@@ -27,8 +27,9 @@
 //!   tau (element force k tau times the elongation rate).
 //! - **Contacts** ([`NodeContact`]): the guide rails at node 0; the wall friction at every
 //!   node with the normal force of the buoyed weight of its half-elements (W sin I, or the
-//!   weight itself as a drag factor); the mud's gel and yield stress of the annulus, as
-//!   the pressure acts (see [`MudForces`]).
+//!   weight itself as a drag factor); along a survey the wall's normal force of every
+//!   node from the live tension each step ([`SurveyContact`]); the mud's gel and yield
+//!   stress of the annulus, as the pressure acts (see [`MudForces`]).
 //! - **Mud.** Swab/surge from the annular flow of each element at its velocity:
 //!   [`MudForces`].
 //! - **Hoist.** The drilling line with a block-speed command, or a prescribed force

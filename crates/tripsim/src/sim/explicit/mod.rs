@@ -44,6 +44,12 @@
 //! static limit (the first instant with the kinetic force and the node moving over the step
 //! after it); a node that nothing holds (zero static limit) never breaks away.
 //!
+//! **Along a survey** ([`crate::model::SurveyContact`]) the wall's part of every node's
+//! static and kinetic limits is formed each step, after the element pass, from the node's
+//! live tension (static plus the step's element forces): mu_k |T dt + b| per node, the
+//! static limit friction.static / friction.kinetic times it; the projection above then
+//! uses those limits.
+//!
 //! **The mud at rest.** A node at rest is held by a force anywhere up to its static limit,
 //! the sum of its dry contacts' (guide rails, wall friction) and the mud's (the gel, or
 //! the yield stress once broken); the model does not say how a holding force below the
