@@ -20,11 +20,16 @@ use tripsim::GRAVITY_M_S2;
 const BUILD_HOLD: &str = include_str!("../../../examples/build-hold-3000m.toml");
 const SURVEY: &str = include_str!("../../../examples/build-hold-3000m-survey.csv");
 
-fn build_hold() -> Scenario {
-    ScenarioFile::from_toml_str_with_files(BUILD_HOLD, &[], &|_| Some(Ok(SURVEY.to_string())))
+fn build_hold_with(sets: &[&str]) -> Scenario {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    ScenarioFile::from_toml_str_with_files(BUILD_HOLD, &sets, &|_| Some(Ok(SURVEY.to_string())))
         .unwrap()
         .into_run()
         .unwrap()
+}
+
+fn build_hold() -> Scenario {
+    build_hold_with(&[])
 }
 
 fn station(md_m: f64, inc_deg: f64) -> SurveyStation {
@@ -299,4 +304,34 @@ fn the_capstan_over_a_weightless_bend() {
     eprintln!("capstan: T2 / T1 = {t2:.1} / {t1:.1} = {ratio:.6}, e^(mu theta) = {want:.6}");
     assert!(t1 > 50e3, "{t1}");
     assert!(rel(ratio, want) < 2e-3, "{ratio} {want}");
+}
+
+/// The first three stands of the build-and-hold example's trip out (distributed string,
+/// the example as it ships: gel, mud, static friction above kinetic, 0.5 m/s): each
+/// stand's mean hook load at cruise is the static calculator's pick-up at the stand's
+/// start (the plan's, with the guide's friction) plus the mud's steady drag at the cruise
+/// speed, within 1 % (measured 0.3-0.4 %: the calculator puts the mud's drag at the surface,
+/// where the simulator spreads it along the string through the bends, and the stand's
+/// 28 m of travel moves the bit up the tangent while the plan's load is at its start).
+#[test]
+fn the_trip_out_follows_the_static_pick_up() {
+    let s = build_hold_with(&["trip.to=\"2916 m\""]);
+    let run = tripsim::study::trip::run::run(&s, &mut |_, _| {}).unwrap();
+    assert_eq!(run.stands.len(), 3);
+    for (st, plan) in run.stands.iter().zip(&run.plan.stands) {
+        let v = plan.cruise_speed_m_s;
+        let mud = tripsim::study::trip::run::steady_mud_drag_n(&s, st.bit_start_m, v);
+        let want = st.static_pick_up_n + mud;
+        let got = st.cruise_hook_load_n.unwrap();
+        eprintln!(
+            "stand {}: bit {:.1} -> {:.1} m, cruise hook load {got:.0} N, static pick-up {:.0} + \
+             mud {mud:.0} = {want:.0} N ({:+.2} %)",
+            st.number,
+            st.bit_start_m,
+            st.bit_end_m,
+            st.static_pick_up_n,
+            100.0 * (got / want - 1.0)
+        );
+        assert!(rel(got, want) < 1e-2, "{got} {want}");
+    }
 }
