@@ -274,62 +274,110 @@ pub(super) fn project(
     }
 }
 
-/// The soft-string wall contact of every node along a survey from the live tension
-/// ([`crate::model::SurveyContact`]): with the node's tension T = T0 + (f_above +
-/// f_below)/2 (the padded dynamic element forces of the step), the kinetic wall force
-/// F = sqrt(aa T^2 + 2 ab T + bb) = mu_k N, and the contact limits of the step: the node's
-/// own (guide, mud, the wall at rest `rest_k`) with the wall's rest part replaced by the
-/// live one, the static part `ratio` times the kinetic; `base` holds the node's static
-/// and kinetic limits, dry static limit, inverse mass and pressure share of a sliding node
-/// (`pk`, per newton of its kinetic force), `out` the step's static and kinetic limits,
-/// kinetic velocity change, dry static limit and sliding pressure share. Branch-free, every slice its own
-/// argument: the compiler vectorises it (square roots and divisions four at a time on
-/// AVX2).
+/// The survey's per-node coefficients for [`survey_node_pass`]: the static tension (the
+/// top's with its share of the step's element force below added, see
+/// [`crate::sim::explicit`]'s survey wall), aa, ab, bb, the kinetic wall force at rest, and
+/// friction.static / friction.kinetic.
+pub(super) struct SurveyCoefs<'a> {
+    pub(super) t0: &'a [f64],
+    pub(super) aa: &'a [f64],
+    pub(super) ab: &'a [f64],
+    pub(super) bb: &'a [f64],
+    pub(super) rest_k: &'a [f64],
+    pub(super) lim_k: &'a [f64],
+    pub(super) ratio: f64,
+}
+
+/// The live kinetic wall force's change from its rest value at tension `t`:
+/// sqrt(aa T^2 + 2 ab T + bb) - rest (the normal force of [`crate::model::SurveyContact`]).
+#[inline(always)]
+pub(super) fn wall_change(aa: f64, ab: f64, bb: f64, rest: f64, t: f64) -> f64 {
+    let q = (aa * t + 2.0 * ab) * t + bb;
+    q.max(0.0).sqrt() - rest
+}
+
+/// [`node_pass`] along a survey: the same projection, with each node's contact limits
+/// formed first from its live tension T = T0 + (f_above + f_below)/2 (the padded
+/// element forces of the step, Kelvin-Voigt included): the kinetic limit lim_k + dk, the
+/// static lim_s + ratio dk and the dry static dry_s + ratio dk, dk the wall's change
+/// ([`wall_change`]). A sliding node's contact force is its whole kinetic force against
+/// the motion, so the pressure at the bit of its mud share (the yield force) is
+/// -sgn(v*) pc_k lim_k (the node's own share per newton of its kinetic force `pc_k` times
+/// that force): the step needs no division. Branch-free, every slice its own argument: the compiler vectorises it.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-pub(super) fn survey_wall_pass(
+pub(super) fn survey_node_pass<const KV: bool>(
     dt: f64,
-    ratio: f64,
+    sv: SurveyCoefs<'_>,
     force: &[f64],
-    t0: &[f64],
-    aa: &[f64],
-    ab: &[f64],
-    bb: &[f64],
-    rest_k: &[f64],
-    base: [&[f64]; 5],
-    out: [&mut [f64]; 5],
-) {
-    let len = t0.len();
+    shear: &[f64],
+    viscous: &[f64],
+    extra: &[f64],
+    inv_mass: &[f64],
+    mass_per_dt: &[f64],
+    lim_s: &[f64],
+    dry_s: &[f64],
+    pc_s: &[f64],
+    pc_k: &[f64],
+    u: &mut [f64],
+    v: &mut [f64],
+    r: &mut [f64],
+    contact_power: &mut [f64],
+    other_power: &mut [f64],
+    contact_pressure: &mut [f64],
+) -> NodeSums {
+    let len = extra.len();
     let (f_above, f_below) = (&force[..len], &force[1..=len]);
-    let (aa, ab, bb, rest_k) = (&aa[..len], &ab[..len], &bb[..len], &rest_k[..len]);
-    let [lim_s, lim_k, dry_s, inv_mass, pk] = base;
-    let (lim_s, lim_k, dry_s, inv_mass, pk) = (
-        &lim_s[..len],
-        &lim_k[..len],
-        &dry_s[..len],
-        &inv_mass[..len],
-        &pk[..len],
+    let (s_above, s_below) = (&shear[..len], &shear[1..=len]);
+    let (k_above, k_below) = (&viscous[..len], &viscous[1..=len]);
+    let (inv_mass, mass_per_dt, lim_s) = (&inv_mass[..len], &mass_per_dt[..len], &lim_s[..len]);
+    let (pc_s, pc_k, dry_s) = (&pc_s[..len], &pc_k[..len], &dry_s[..len]);
+    let (t0, aa, ab, bb) = (&sv.t0[..len], &sv.aa[..len], &sv.ab[..len], &sv.bb[..len]);
+    let (rest_k, lim_k, ratio) = (&sv.rest_k[..len], &sv.lim_k[..len], sv.ratio);
+    let (u, v, r) = (&mut u[..len], &mut v[..len], &mut r[..len]);
+    let (cp, op, pp) = (
+        &mut contact_power[..len],
+        &mut other_power[..len],
+        &mut contact_pressure[..len],
     );
-    let [o_s, o_k, o_slip, o_dry, o_pc] = out;
-    let (o_s, o_k, o_slip, o_dry, o_pc) = (
-        &mut o_s[..len],
-        &mut o_k[..len],
-        &mut o_slip[..len],
-        &mut o_dry[..len],
-        &mut o_pc[..len],
-    );
+    let mut changed = 0u8;
     for i in 0..len {
+        // The live limits.
         let t = t0[i] + 0.5 * (f_above[i] + f_below[i]);
-        let q = (aa[i] * t + 2.0 * ab[i]) * t + bb[i];
-        let dk = q.max(0.0).sqrt() - rest_k[i];
-        let k = lim_k[i] + dk;
-        let pk = pk[i] * lim_k[i];
-        o_s[i] = lim_s[i] + ratio * dk;
-        o_k[i] = k;
-        o_dry[i] = dry_s[i] + ratio * dk;
-        o_slip[i] = dt * k * inv_mass[i];
-        // The mud's share of a sliding node's contact force: its pressure per newton of
-        // the mud's yield force times that force (`pk`) over the whole kinetic force.
-        o_pc[i] = if k > 0.0 { pk / k } else { 0.0 };
+        let dk = wall_change(aa[i], ab[i], bb[i], rest_k[i], t);
+        let slip_dv = dt * (lim_k[i] + dk) * inv_mass[i];
+        let lim_s = lim_s[i] + ratio * dk;
+        let dry = dry_s[i] + ratio * dk;
+        // [`node_pass`]'s projection.
+        let mut other = s_above[i] + s_below[i] + extra[i];
+        if KV {
+            other += k_above[i] - k_below[i];
+        }
+        let f = f_above[i] - f_below[i] + (s_above[i] + s_below[i] + extra[i]);
+        let vo = v[i];
+        let vs = vo + dt * f * inv_mass[i];
+        let keeps_sliding = (vo * vs > 0.0) & (vs.abs() > slip_dv);
+        let sticks = (vs * mass_per_dt[i]).abs() <= lim_s;
+        let vslide = vs - slip_dv.copysign(vs);
+        let vn = if keeps_sliding | !sticks { vslide } else { 0.0 };
+        let ri = mass_per_dt[i] * (vn - vs);
+        changed |= u8::from((vo == 0.0) != (vn == 0.0));
+        let vc = 0.5 * (vo + vn);
+        cp[i] = ri * vc;
+        op[i] = other * vc;
+        pp[i] = if vn == 0.0 {
+            mud_share_at_rest(ri, dry) * pc_s[i]
+        } else {
+            -(pc_k[i] * lim_k[i]).copysign(vs)
+        };
+        r[i] = ri;
+        v[i] = vn;
+        u[i] += dt * vn;
+    }
+    NodeSums {
+        changed: changed != 0,
+        contact_power: lane_sum(cp),
+        other_power: lane_sum(op),
+        contact_pressure: lane_sum(pp),
     }
 }

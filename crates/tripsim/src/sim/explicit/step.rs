@@ -198,12 +198,11 @@ impl Simulator {
     fn node_step<const KV: bool>(&mut self) -> NodeSums {
         let n = self.model.node_count();
         let last = n - 1;
+        if let Some(sums) = self.survey_node_step::<KV>() {
+            return sums;
+        }
         let sc = &mut self.scratch;
         let nc = &self.node;
-        let (lim_s, slip_dv, dry_s, pc_k) = match self.survey_wall.as_deref() {
-            Some(w) => (&w.lim_s, &w.slip_dv, &w.dry_s, &w.pc_k),
-            None => (&nc.lim_s, &nc.slip_dv, &nc.dry_s, &nc.pc_k),
-        };
         node_pass::<KV>(
             self.dt,
             &sc.force[..n],
@@ -212,11 +211,11 @@ impl Simulator {
             &sc.extra[..last],
             &nc.inv_mass[..last],
             &nc.mass_per_dt[..last],
-            &lim_s[..last],
-            &slip_dv[..last],
-            &dry_s[..last],
+            &nc.lim_s[..last],
+            &nc.slip_dv[..last],
+            &nc.dry_s[..last],
             &nc.pc_s[..last],
-            &pc_k[..last],
+            &nc.pc_k[..last],
             &mut self.u[..last],
             &mut self.v[..last],
             &mut self.r[..last],
@@ -249,7 +248,7 @@ impl Simulator {
         let nc = &self.node;
         // Along a survey the wall's limits of this step ([`Simulator::survey_wall_step`]).
         let (lim_s, lim_k, slip_dv, dry_s, pc_k) = match self.survey_wall.as_deref() {
-            Some(w) => (w.lim_s[last], w.lim_k[last], w.slip_dv[last], w.dry_s[last], w.pc_k[last]),
+            Some(w) => (w.bit[0], w.bit[1], w.bit[2], w.bit[3], w.bit[4]),
             None => (
                 nc.lim_s[last],
                 nc.lim_k[last],
