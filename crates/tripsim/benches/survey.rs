@@ -4,7 +4,7 @@
 //! limits fixed) and in the same hole given as a survey (the live normal force); the same
 //! numbers to round-off, so the difference of the two is the survey's pass. Printed: the
 //! thread's CPU time per node and step of each (Linux `/proc/thread-self/schedstat`, robust
-//! on a shared machine), the best of several runs, and their difference.
+//! on a shared machine), the least of nine interleaved runs of each, and their difference.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use tripsim::scenario::Scenario;
@@ -56,19 +56,18 @@ fn run(s: &Scenario) -> (f64, f64) {
 
 fn survey(c: &mut Criterion) {
     let (straight, surveyed) = scenarios();
-    let best = |s: &Scenario| {
-        (0..5)
-            .map(|_| {
-                let (t, ns) = run(s);
-                t / ns * 1e9
-            })
-            .fold(f64::INFINITY, f64::min)
-    };
-    let (a, b) = (best(&straight), best(&surveyed));
+    // Interleaved, so that a busy machine weighs on both alike; the least of each.
+    let (mut a, mut b) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..9 {
+        for (s, best) in [(&straight, &mut a), (&surveyed, &mut b)] {
+            let (t, ns) = run(s);
+            *best = best.min(t / ns * 1e9);
+        }
+    }
     eprintln!(
-        "10 m elements, 60 s, no recorder, best of 5 (thread CPU): straight hole {a:.2} ns per \
-         node and step, the same hole as a survey {b:.2} ns: the live wall contact adds \
-         {:.2} ns",
+        "10 m elements, 60 s, no recorder, least of 9 interleaved (thread CPU): straight hole \
+         {a:.2} ns per node and step, the same hole as a survey {b:.2} ns: the live wall \
+         contact adds {:.2} ns",
         b - a
     );
     let mut group = c.benchmark_group("survey");
