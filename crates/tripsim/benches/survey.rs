@@ -50,7 +50,9 @@ fn run(s: &Scenario) -> (f64, f64) {
     let started = std::time::Instant::now();
     sim.advance(s.solver.duration_s, &mut ()).expect("run");
     let wall = started.elapsed().as_secs_f64();
-    let t = cpu0.and_then(|c0| Some(thread_cpu_s()? - c0)).unwrap_or(wall);
+    let t = cpu0
+        .and_then(|c0| Some(thread_cpu_s()? - c0))
+        .unwrap_or(wall);
     (t, (sim.model().node_count() as u64 * sim.steps()) as f64)
 }
 

@@ -96,7 +96,11 @@ fn a_straight_survey_runs_as_the_inclination_model() {
     );
     assert!(rel(rest_b, rest_a) < 1e-12);
     assert!(worst < 1e-9, "{worst}");
-    for (za, zb) in ma.node_vertical_depth_m.iter().zip(&mb.node_vertical_depth_m) {
+    for (za, zb) in ma
+        .node_vertical_depth_m
+        .iter()
+        .zip(&mb.node_vertical_depth_m)
+    {
         assert!((za - zb).abs() < 1e-9);
     }
 }
@@ -112,15 +116,28 @@ fn nodes_on_a_circular_arc_take_the_arcs_tvd() {
     s.well.bit_depth_m = 1000.0;
     s.well.hole_depth_m = 1100.0;
     s.well.casing_shoe_depth_m = 400.0;
-    s.well.survey = Some(Survey::new(&[station(0.0, 0.0), station(500.0, 0.0), station(1100.0, 60.0)]).unwrap());
+    s.well.survey = Some(
+        Survey::new(&[
+            station(0.0, 0.0),
+            station(500.0, 0.0),
+            station(1100.0, 60.0),
+        ])
+        .unwrap(),
+    );
     let m = tripsim::model::builder::build(s.system(), Mesh::ElementLength(10.0)).unwrap();
     let r = 30.0 / 3f64.to_radians();
     let phi = 500.0 / r;
     let tvd = 500.0 + r * phi.sin();
     assert!((tvd - 938.911).abs() < 1e-3);
     let n = m.node_count();
-    let (z, i) = (m.node_vertical_depth_m[n - 1], m.node_inclination_rad[n - 1]);
-    eprintln!("bit node on the arc: TVD {z:.9} m (closed form {tvd:.9}), inclination {:.9} deg", i.to_degrees());
+    let (z, i) = (
+        m.node_vertical_depth_m[n - 1],
+        m.node_inclination_rad[n - 1],
+    );
+    eprintln!(
+        "bit node on the arc: TVD {z:.9} m (closed form {tvd:.9}), inclination {:.9} deg",
+        i.to_degrees()
+    );
     assert!((z - tvd).abs() < 1e-9, "{z}");
     assert!((i - phi).abs() < 1e-12);
     // Every node on the arc.
@@ -134,13 +151,20 @@ fn nodes_on_a_circular_arc_take_the_arcs_tvd() {
     }
     // The hanging weight: buoyed weight per length times the TVD span of each part.
     let g_bf = GRAVITY_M_S2
-        * tripsim::well::geometry::buoyancy_factor(s.mud.density_kg_m3, s.string.steel_density_kg_m3);
+        * tripsim::well::geometry::buoyancy_factor(
+            s.mud.density_kg_m3,
+            s.string.steel_density_kg_m3,
+        );
     let bha = &s.string.bha[0];
     let bha_top_tvd = 500.0 + r * ((850.0 - 500.0) / r).sin();
     let w = s.string.pipe_mass_per_length_kg_m * g_bf * bha_top_tvd
         + bha.mass_kg / bha.length_m * g_bf * (tvd - bha_top_tvd)
         + m.top_mass_kg * GRAVITY_M_S2;
-    assert!(rel(m.static_hook_load_n, w) < 1e-12, "{} {w}", m.static_hook_load_n);
+    assert!(
+        rel(m.static_hook_load_n, w) < 1e-12,
+        "{} {w}",
+        m.static_hook_load_n
+    );
 }
 
 /// The block's travel of the slow pull and slack-off, m.
@@ -175,7 +199,10 @@ fn slow(speed_m_s: f64) -> Scenario {
 /// where they were at rest, in the vertical top of the hole, buoyed).
 fn static_hook_n(s: &Scenario, bit_m: f64, above_m: f64, motion: Motion) -> f64 {
     let g_bf = GRAVITY_M_S2
-        * tripsim::well::geometry::buoyancy_factor(s.mud.density_kg_m3, s.string.steel_density_kg_m3);
+        * tripsim::well::geometry::buoyancy_factor(
+            s.mud.density_kg_m3,
+            s.string.steel_density_kg_m3,
+        );
     let bha = &s.string.bha[0];
     let parts = [
         StringPart {
@@ -269,9 +296,8 @@ fn the_capstan_over_a_weightless_bend() {
     s.well.hole_depth_m = 1400.0;
     s.well.casing_shoe_depth_m = 0.0;
     s.well.casing_inner_diameter_m = s.well.hole_diameter_m;
-    s.well.survey = Some(
-        Survey::new(&[station(0.0, 0.0), station(500.0, 0.0), station(800.0, 90.0)]).unwrap(),
-    );
+    s.well.survey =
+        Some(Survey::new(&[station(0.0, 0.0), station(500.0, 0.0), station(800.0, 90.0)]).unwrap());
     s.mud.density_kg_m3 = s.string.steel_density_kg_m3;
     s.mud.rheology = Rheology::Newtonian {
         viscosity_pa_s: 1e-6,
@@ -296,8 +322,17 @@ fn the_capstan_over_a_weightless_bend() {
     let f = sim.element_dynamic_forces_n();
     let tension = |e: usize| m.element_static_force_n[e] + f[e];
     // The elements wholly above (ending at 500 m) and below (starting at 800 m) the bend.
-    let above = m.node_depth_m.iter().position(|&z| z >= 500.0 - 1e-9).unwrap() - 1;
-    let below = m.node_depth_m.iter().position(|&z| z >= 800.0 - 1e-9).unwrap();
+    let above = m
+        .node_depth_m
+        .iter()
+        .position(|&z| z >= 500.0 - 1e-9)
+        .unwrap()
+        - 1;
+    let below = m
+        .node_depth_m
+        .iter()
+        .position(|&z| z >= 800.0 - 1e-9)
+        .unwrap();
     let (t2, t1) = (tension(above), tension(below));
     let ratio = t2 / t1;
     let want = (mu * std::f64::consts::FRAC_PI_2).exp();

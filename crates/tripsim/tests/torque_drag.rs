@@ -245,7 +245,11 @@ fn straight_hole_commands_refuse_a_survey() {
             "friction.normal_force",
             "drag_factor",
         ),
-        ("well.pore_pressure=\"9 ppg\"", "well.pore_pressure", "window"),
+        (
+            "well.pore_pressure=\"9 ppg\"",
+            "well.pore_pressure",
+            "window",
+        ),
     ] {
         let e = build_hold(&[set]).unwrap().into_run().unwrap_err();
         assert_eq!(e.key, key, "{set}: {e}");

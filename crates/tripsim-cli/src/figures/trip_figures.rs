@@ -354,13 +354,19 @@ fn broomstick_chart(s: &Scenario, run: &TripRun, d_lo: f64, d_hi: f64) -> Chart<
     };
     broom.push(series(
         no_drag(true),
-        &format!("static pick-up, friction {}, no mud drag", friction_name(s, mu)),
+        &format!(
+            "static pick-up, friction {}, no mud drag",
+            friction_name(s, mu)
+        ),
         GREY,
         Style::Dashed,
     ));
     broom.push(series(
         no_drag(false),
-        &format!("static slack-off, friction {}, no mud drag", friction_name(s, mu)),
+        &format!(
+            "static slack-off, friction {}, no mud drag",
+            friction_name(s, mu)
+        ),
         GREY,
         Style::Dots,
     ));

@@ -95,12 +95,18 @@ impl ScenarioFile {
                 ));
             }
             for (given, key) in [
-                (self.well.pore_pressure_emw_kg_m3.is_some(), "well.pore_pressure"),
+                (
+                    self.well.pore_pressure_emw_kg_m3.is_some(),
+                    "well.pore_pressure",
+                ),
                 (
                     self.well.fracture_pressure_emw_kg_m3.is_some(),
                     "well.fracture_pressure",
                 ),
-                (!self.well.pressure_profile.is_empty(), "well.pressure_profile"),
+                (
+                    !self.well.pressure_profile.is_empty(),
+                    "well.pressure_profile",
+                ),
             ] {
                 if given {
                     return Err(ScenarioError::new(

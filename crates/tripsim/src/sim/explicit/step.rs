@@ -265,14 +265,7 @@ impl Simulator {
             rock = hold - contact;
             (0.0, contact)
         } else {
-            project(
-                vbo,
-                vs_bit,
-                nc.mass_per_dt[last],
-                lim_s,
-                lim_k,
-                slip_dv,
-            )
+            project(vbo, vs_bit, nc.mass_per_dt[last], lim_s, lim_k, slip_dv)
         };
         let vc = 0.5 * (vbo + vbn);
         sums.contact_power += ri * vc;

@@ -157,11 +157,16 @@ fn survey_static_loads(
         buoyed_weight_n_m: st.pipe_mass_per_length_kg_m * g_bf,
         outer_diameter_m: st.pipe_outer_diameter_m,
     }];
-    parts.extend(st.bha.iter().filter(|b| b.length_m > 0.0).map(|b| StringPart {
-        length_m: b.length_m,
-        buoyed_weight_n_m: b.mass_kg / b.length_m * g_bf,
-        outer_diameter_m: b.outer_diameter_m,
-    }));
+    parts.extend(
+        st.bha
+            .iter()
+            .filter(|b| b.length_m > 0.0)
+            .map(|b| StringPart {
+                length_m: b.length_m,
+                buoyed_weight_n_m: b.mass_kg / b.length_m * g_bf,
+                outer_diameter_m: b.outer_diameter_m,
+            }),
+    );
     let scale = if s.friction.kinetic_coefficient > 0.0 {
         friction / s.friction.kinetic_coefficient
     } else {
