@@ -150,7 +150,7 @@ impl Simulator {
             survey_wall: model
                 .survey_contact
                 .as_ref()
-                .map(|c| Box::new(super::survey_wall::SurveyWall::new(c))),
+                .map(|c| Box::new(super::SurveyWall::new(c))),
             model,
         })
     }

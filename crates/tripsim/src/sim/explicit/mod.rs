@@ -222,6 +222,24 @@ struct ElemCoefs {
     faces: Vec<(usize, f64)>,
 }
 
+/// The survey's contact coefficients and the bit's limits of the current step.
+#[derive(Clone, Debug, Default)]
+struct SurveyWall {
+    /// Static tension of each node; the top's with half the step's element force below
+    /// added (the pass adds the mean of the padded forces, half of it at the top, whose
+    /// tension is the element's below whole).
+    t0: Vec<f64>,
+    top_rest_n: f64,
+    aa: Vec<f64>,
+    ab: Vec<f64>,
+    bb: Vec<f64>,
+    rest_k: Vec<f64>,
+    ratio: f64,
+    /// The bit's static and kinetic limits, kinetic velocity change, dry static limit and
+    /// the pressure per newton of a sliding bit's contact force, this step.
+    pub(super) bit: [f64; 5],
+}
+
 /// Scratch arrays of a step: written and read within it, allocated once.
 #[derive(Clone, Debug, Default)]
 struct Scratch {
@@ -300,7 +318,7 @@ pub struct Simulator {
     transient: Option<Box<crate::mud::transient::TransientMud>>,
     transient_force: Vec<f64>,
     /// Along a survey: the wall's contact limits from the live tension, every step.
-    survey_wall: Option<Box<survey_wall::SurveyWall>>,
+    survey_wall: Option<Box<SurveyWall>>,
 }
 
 #[cfg(test)]

@@ -4,26 +4,8 @@
 //! limits.
 
 use super::kernels::{survey_node_pass, wall_change, NodeSums, SurveyCoefs};
-use super::Simulator;
+use super::{Simulator, SurveyWall};
 use crate::model::SurveyContact;
-
-/// The survey's contact coefficients and the bit's limits of the current step.
-#[derive(Clone, Debug, Default)]
-pub(super) struct SurveyWall {
-    /// Static tension of each node; the top's with half the step's element force below
-    /// added (the pass adds the mean of the padded forces, half of it at the top, whose
-    /// tension is the element's below whole).
-    t0: Vec<f64>,
-    top_rest_n: f64,
-    aa: Vec<f64>,
-    ab: Vec<f64>,
-    bb: Vec<f64>,
-    rest_k: Vec<f64>,
-    ratio: f64,
-    /// The bit's static and kinetic limits, kinetic velocity change, dry static limit and
-    /// the pressure per newton of a sliding bit's contact force, this step.
-    pub(super) bit: [f64; 5],
-}
 
 impl SurveyWall {
     pub(super) fn new(c: &SurveyContact) -> Self {
