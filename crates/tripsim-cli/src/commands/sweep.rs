@@ -67,7 +67,7 @@ pub fn sweep(input: &Input, spec: &SweepSpec, out: Option<&Path>, allow_long: bo
     let command = Command::choose(&base, asked)?;
     // A varied key the command does not read is refused before any case is made.
     command.check_keys(&plan, base.trip.is_some())?;
-    let text = input.text()?;
+    let text = inline_survey(&input.text()?, &base)?;
     let cases = plan.cases()?;
     let threads = rayon::current_num_threads();
     // Every case is validated before any runs: a bad value stops the sweep here. A run's
@@ -176,6 +176,38 @@ pub fn sweep(input: &Input, spec: &SweepSpec, out: Option<&Path>, allow_long: bo
         );
     }
     Ok(())
+}
+
+/// The scenario's text with a survey file (`well.survey = "survey.csv"`, read beside the
+/// scenario) written in as `[[well.survey]]` rows in SI (the cases are built from the
+/// text, with no folder to read the file from); the text itself without one.
+fn inline_survey(text: &str, base: &tripsim::scenario::Scenario) -> Result<String> {
+    let Some(survey) = &base.well.survey else {
+        return Ok(text.to_string());
+    };
+    let mut doc: toml::Table = toml::from_str(text)?;
+    let Some(toml::Value::Table(well)) = doc.get_mut("well") else {
+        return Ok(text.to_string());
+    };
+    if !matches!(well.get("survey"), Some(toml::Value::String(_))) {
+        return Ok(text.to_string());
+    }
+    let rows = survey
+        .stations
+        .iter()
+        .map(|st| {
+            let mut row = toml::Table::new();
+            row.insert("md".into(), format!("{:e} m", st.md_m).into());
+            row.insert(
+                "inclination".into(),
+                format!("{:e} rad", st.inclination_rad).into(),
+            );
+            row.insert("azimuth".into(), format!("{:e} rad", st.azimuth_rad).into());
+            toml::Value::Table(row)
+        })
+        .collect();
+    well.insert("survey".into(), toml::Value::Array(rows));
+    Ok(toml::to_string(&doc)?)
 }
 
 fn describe(case: &Case, reason: &str) -> String {

@@ -44,6 +44,12 @@
 //! static limit (the first instant with the kinetic force and the node moving over the step
 //! after it); a node that nothing holds (zero static limit) never breaks away.
 //!
+//! **Along a survey** ([`crate::model::SurveyContact`]) the wall's part of every node's
+//! static and kinetic limits is formed each step, after the element pass, from the node's
+//! live tension (static plus the step's element forces): mu_k |T dt + b| per node, the
+//! static limit friction.static / friction.kinetic times it; the projection above then
+//! uses those limits.
+//!
 //! **The mud at rest.** A node at rest is held by a force anywhere up to its static limit,
 //! the sum of its dry contacts' (guide rails, wall friction) and the mud's (the gel, or
 //! the yield stress once broken); the model does not say how a holding force below the
@@ -110,6 +116,7 @@ mod advance;
 mod construct;
 mod kernels;
 mod step;
+mod survey_wall;
 
 use crate::model::StringModel;
 #[cfg(doc)]
@@ -215,6 +222,24 @@ struct ElemCoefs {
     faces: Vec<(usize, f64)>,
 }
 
+/// The survey's contact coefficients and the bit's limits of the current step.
+#[derive(Clone, Debug, Default)]
+struct SurveyWall {
+    /// Static tension of each node; the top's with half the step's element force below
+    /// added (the pass adds the mean of the padded forces, half of it at the top, whose
+    /// tension is the element's below whole).
+    t0: Vec<f64>,
+    top_rest_n: f64,
+    aa: Vec<f64>,
+    ab: Vec<f64>,
+    bb: Vec<f64>,
+    rest_k: Vec<f64>,
+    ratio: f64,
+    /// The bit's static and kinetic limits, kinetic velocity change, dry static limit and
+    /// the pressure per newton of a sliding bit's contact force, this step.
+    pub(super) bit: [f64; 5],
+}
+
 /// Scratch arrays of a step: written and read within it, allocated once.
 #[derive(Clone, Debug, Default)]
 struct Scratch {
@@ -292,6 +317,8 @@ pub struct Simulator {
     /// applied in the next (module documentation, "Transient mud").
     transient: Option<Box<crate::mud::transient::TransientMud>>,
     transient_force: Vec<f64>,
+    /// Along a survey: the wall's contact limits from the live tension, every step.
+    survey_wall: Option<Box<SurveyWall>>,
 }
 
 #[cfg(test)]

@@ -115,6 +115,8 @@ impl Simulator {
         } else {
             0.0
         };
+        // Along a survey: the wall's limits from this step's tension.
+        self.survey_wall_step();
         // 2. Mud: drops and shear, then the pressure on the faces.
         let mud = self.mud_forces::<CLOSED, ROOT>(ext0);
         // 3. Nodes, then the bit.
@@ -196,6 +198,9 @@ impl Simulator {
     fn node_step<const KV: bool>(&mut self) -> NodeSums {
         let n = self.model.node_count();
         let last = n - 1;
+        if let Some(sums) = self.survey_node_step::<KV>() {
+            return sums;
+        }
         let sc = &mut self.scratch;
         let nc = &self.node;
         node_pass::<KV>(
@@ -241,30 +246,34 @@ impl Simulator {
         let on_bottom = vbo == 0.0
             && m.hole_depth_m - (m.bit_depth_m() - self.u[last]) <= BIT_DEPTH_ALLOWANCE_M;
         let nc = &self.node;
+        // Along a survey the wall's limits of this step ([`Simulator::survey_wall_step`]).
+        let (lim_s, lim_k, slip_dv, dry_s, pc_k) = match self.survey_wall.as_deref() {
+            Some(w) => (w.bit[0], w.bit[1], w.bit[2], w.bit[3], w.bit[4]),
+            None => (
+                nc.lim_s[last],
+                nc.lim_k[last],
+                nc.slip_dv[last],
+                nc.dry_s[last],
+                nc.pc_k[last],
+            ),
+        };
         let vs_bit = vbo + dt * f_bit * nc.inv_mass[last];
         let mut rock = 0.0;
         let (vbn, ri) = if on_bottom && vs_bit < 0.0 {
             let hold = -vs_bit * nc.mass_per_dt[last];
-            let contact = hold.min(nc.lim_s[last]);
+            let contact = hold.min(lim_s);
             rock = hold - contact;
             (0.0, contact)
         } else {
-            project(
-                vbo,
-                vs_bit,
-                nc.mass_per_dt[last],
-                nc.lim_s[last],
-                nc.lim_k[last],
-                nc.slip_dv[last],
-            )
+            project(vbo, vs_bit, nc.mass_per_dt[last], lim_s, lim_k, slip_dv)
         };
         let vc = 0.5 * (vbo + vbn);
         sums.contact_power += ri * vc;
         sums.other_power += f_oth * vc;
         sums.contact_pressure += if vbn == 0.0 {
-            mud_share_at_rest(ri, nc.dry_s[last]) * nc.pc_s[last]
+            mud_share_at_rest(ri, dry_s) * nc.pc_s[last]
         } else {
-            ri * nc.pc_k[last]
+            ri * pc_k
         };
         self.rock_n = rock;
         self.r[last] = ri;
@@ -327,7 +336,7 @@ impl Simulator {
         } else {
             (m.mud.inertial_pa_s2_m * ay).clamp(-bound, bound)
         };
-        let tvd = (m.bit_depth_m() - y) * m.cos_inclination;
+        let tvd = (m.bit_depth_m() - y) * m.cos_inclination + m.bit_tvd_offset_m;
         let hydrostatic = m.mud.density_kg_m3 * crate::GRAVITY_M_S2 * tvd;
         let bhp = hydrostatic + friction_pressure_pa + inertial_pressure_pa;
         // The model's validity at this instant: the bit and the block first (they do not
