@@ -2,7 +2,7 @@
 //! pipe, 200 m of 6 1/2 in collars) in a hole cased to 2000 m, 10 m cells, a Bingham mud,
 //! driven kinematically at 2 ms steps (the string's Courant step on 10 m elements), closed
 //! end and open end (the bore adds its cells). The cost per cell and step is printed: run
-//! time / (cells x steps), by the wall clock and by the thread's own CPU time (Linux
+//! time / (cells x steps) (the driver's node velocities cost about 1 ns of it), by the wall clock and by the thread's own CPU time (Linux
 //! `/proc/thread-self/schedstat`; robust on a shared machine).
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -34,14 +34,21 @@ fn layout() -> StringLayout {
     }
 }
 
+/// Drive `model` for [`STEPS`] steps with node i at 0.5 sin(1.3 t + 1e-3 i) m/s (up),
+/// written as 0.5 (sin 1.3t cos b_i + cos 1.3t sin b_i), so that the driver costs two
+/// products per node and step, not a sine: the time is the model's.
 fn run(model: &mut TransientMud, nodes: usize) {
     let mut v = vec![0.0; nodes];
     let mut f = vec![0.0; nodes];
+    let (sin_b, cos_b): (Vec<f64>, Vec<f64>) = (0..nodes)
+        .map(|i| (0.5 * (1e-3 * i as f64).sin(), 0.5 * (1e-3 * i as f64).cos()))
+        .unzip();
     for k in 0..STEPS {
         let t = model.time_s() + DT_S;
-        v.iter_mut()
-            .enumerate()
-            .for_each(|(i, x)| *x = 0.5 * (1.3 * t + 1e-3 * i as f64).sin());
+        let (s, c) = (1.3 * t).sin_cos();
+        for ((x, sb), cb) in v.iter_mut().zip(&sin_b).zip(&cos_b) {
+            *x = s * cb + c * sb;
+        }
         model.step(DT_S, &v, &mut f).expect("step");
         std::hint::black_box(&f[k % nodes]);
     }

@@ -259,6 +259,8 @@ pub struct TransientMud {
     faces: Vec<Face>,
     face_at: Vec<Option<(usize, f64)>>,
     bore: Option<Bore>,
+    /// The step's fixed per-face and per-conduit values ([`step::Lanes`]).
+    lanes: step::Lanes,
     max_step_s: f64,
     surface_inflow_m3: f64,
     friction_work_j: f64,
@@ -509,6 +511,7 @@ impl TransientMud {
             faces: vec![face; cells.count + 1],
             face_at: vec![None; cells.count + 1],
             bore: None,
+            lanes: step::Lanes::default(),
             max_step_s: 0.0,
             surface_inflow_m3: 0.0,
             friction_work_j: 0.0,
@@ -518,6 +521,7 @@ impl TransientMud {
         if s.end == PipeEnd::Open {
             model.bore = Some(model.build_bore(string, face)?);
         }
+        model.lanes = step::Lanes::new(&model);
         model.max_step_s = model.stable_step(string);
         Ok(model)
     }

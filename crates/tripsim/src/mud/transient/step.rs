@@ -79,79 +79,71 @@ impl TransientMud {
         self.locate_faces();
         let rho = self.settings.density_kg_m3;
         let g = self.settings.gravity_m_s2 * self.settings.cos_inclination;
-        let two_k = 2.0 * self.k_mud;
+        // rho (1 + (p_up + p_dn)/2K) g = rho g + (p_up + p_dn) rho g/2K.
+        let rho_g = rho * g;
+        let rho_g_2k = rho_g / (2.0 * self.k_mud);
         let a = dt / rho;
-        for j in 0..self.cells.count {
-            let z = j as f64 * self.cells.dz;
-            let at = self.face_at[j];
-            let hk = usize::from(!self.hole.cased(z));
-            let dh = self.hole.diameter_m(z);
-            let (area, hydraulic, pipe) = match at {
+        let ageing = self.settings.gel_ageing.as_ref();
+        let lanes = &self.lanes;
+        let (law, gaps, hole_pipe) = (&self.law, &self.gaps, &self.hole_pipe);
+        let (od_kind, p, face_at) = (&self.od_kind, &self.p, &self.face_at);
+        let mut work = 0.0;
+        let n = self.cells.count;
+        // Faces 0..n: the surface to the last cell's top (face n, the hole bottom, is closed).
+        for (j, (face, lane)) in self.faces[..n].iter_mut().zip(&lanes.annulus).enumerate() {
+            let at = face_at[j];
+            let (conduit, pipe) = match at {
                 Some((e, w)) => (
-                    circle_area(dh) - circle_area(self.od[e]),
-                    dh - self.od[e],
+                    &lanes.conduits[lane.conduits + od_kind[e]],
                     -(v[e] * (1.0 - w) + v[e + 1] * w),
                 ),
-                None => (circle_area(dh), dh, 0.0),
+                None => (&lanes.hole[lane.hole], 0.0),
             };
-            let p_up = if j == 0 { 0.0 } else { self.p[j - 1] };
-            let p_dn = self.p[j];
-            let span = self.cells.face_span(j);
-            let drive = (p_up - p_dn) / span + rho * (1.0 + (p_up + p_dn) / two_k) * g;
-            let face = &mut self.faces[j];
-            let u = face.q / area;
-            let at_rest = |u: f64| u.abs() < GEL_REST_SPEED_M_S && pipe.abs() < GEL_REST_SPEED_M_S;
+            let p_up = if j == 0 { 0.0 } else { p[j - 1] };
+            let p_dn = p[j];
+            let drive = (p_up - p_dn) * lane.inv_span + rho_g + (p_up + p_dn) * rho_g_2k;
+            let pipe_at_rest = pipe.abs() < GEL_REST_SPEED_M_S;
             if face.gel_pa > 0.0 {
-                if drive.abs() <= 4.0 * face.gel_pa / hydraulic {
+                if drive.abs() <= face.gel_pa * conduit.gel_factor {
                     face.q = 0.0;
                     // The gel sheared at the moving pipe's wall.
-                    face.load = match at {
-                        Some((e, _)) if pipe != 0.0 => {
-                            -face.gel_pa * pipe.signum() * PI * self.od[e] * span
-                        }
-                        _ => 0.0,
+                    face.load = if pipe != 0.0 {
+                        -face.gel_pa * pipe.signum() * conduit.perimeter * lane.span
+                    } else {
+                        0.0
                     };
-                    if at_rest(0.0) {
-                        face.rest_s += dt;
-                        if let Some(age) = &self.settings.gel_ageing {
-                            face.gel_pa = face.gel_pa.max(age.strength_pa(face.rest_s));
-                        }
+                    if pipe_at_rest {
+                        rest(face, dt, ageing, lanes.gel_ceiling_pa);
                     }
                     continue;
                 }
                 face.gel_pa = 0.0;
             }
+            let u = face.q * conduit.inv_area;
             let (friction, drag) = match at {
-                Some((e, _)) => (
-                    self.law.annulus_friction(
-                        &self.gaps[hk * self.od_kinds + self.od_kind[e]],
-                        pipe,
-                        u,
-                    ),
+                Some(_) => (
+                    law.annulus_friction(&gaps[conduit.table], pipe, u),
                     0.5 * pipe,
                 ),
-                None => (self.hole_pipe[hk].friction(u), 0.0),
+                None => (hole_pipe[conduit.table].friction(u), 0.0),
             };
-            let f = friction.ok_or(TransientError::TooFast {
-                depth_m: z,
-                max_m_s: self.law.max_speed_m_s(),
-            })?;
+            let Some(f) = friction else {
+                return Err(TransientError::TooFast {
+                    depth_m: j as f64 * self.cells.dz,
+                    max_m_s: law.max_speed_m_s(),
+                });
+            };
             let u_new = drag + friction_update(u - drag, drive, &f, a);
-            face.q = u_new * area;
-            face.load = match at {
-                Some((e, _)) => f.pipe_stress_pa * PI * self.od[e] * span,
-                None => 0.0,
-            };
-            self.friction_work_j += dt * area * span * f.gradient_pa_m * 0.5 * (u + u_new);
-            if at_rest(u_new) {
-                face.rest_s += dt;
-                if let Some(age) = &self.settings.gel_ageing {
-                    face.gel_pa = face.gel_pa.max(age.strength_pa(face.rest_s));
-                }
+            face.q = u_new * conduit.area;
+            face.load = f.pipe_stress_pa * conduit.perimeter * lane.span;
+            work += conduit.area * lane.span * f.gradient_pa_m * 0.5 * (u + u_new);
+            if u_new.abs() < GEL_REST_SPEED_M_S && pipe_at_rest {
+                rest(face, dt, ageing, lanes.gel_ceiling_pa);
             } else {
                 face.rest_s = 0.0;
             }
         }
+        self.friction_work_j += dt * work;
         Ok(())
     }
 
@@ -166,53 +158,54 @@ impl TransientMud {
         };
         let rho = self.settings.density_kg_m3;
         let g = self.settings.gravity_m_s2 * self.settings.cos_inclination;
-        let two_k = 2.0 * self.k_mud;
+        let rho_2k = rho / (2.0 * self.k_mud);
         let a = dt / rho;
+        let inv_dt = 1.0 / dt;
         let n = b.cells.count;
         let p_bit = self.p[bit.0] * (1.0 - bit.2) + self.p[bit.1] * bit.2;
-        for k in 0..=n {
-            if k == 0 && !b.open_top {
-                continue;
-            }
+        let ageing = self.settings.gel_ageing.as_ref();
+        let ceiling = self.lanes.gel_ceiling_pa;
+        let old = &self.velocity;
+        let mut work = 0.0;
+        let first = usize::from(!b.open_top);
+        for k in first..=n {
+            let lane = &self.lanes.bore[k];
             let (e, w) = b.at[k];
-            let pipe = |v: &[f64]| -(v[e] * (1.0 - w) + v[e + 1] * w);
-            let acceleration = (pipe(v) - pipe(&self.velocity)) / dt;
+            let pipe_now = -(v[e] * (1.0 - w) + v[e + 1] * w);
+            let acceleration = (pipe_now - -(old[e] * (1.0 - w) + old[e + 1] * w)) * inv_dt;
             let p_up = if k == 0 { 0.0 } else { b.p[k - 1] };
             let p_dn = if k == n { p_bit } else { b.p[k] };
-            let span = b.cells.face_span(k);
-            let rho_f = rho * (1.0 + (p_up + p_dn) / two_k);
-            let drive = (p_up - p_dn) / span + rho_f * (g - acceleration);
-            let area = b.area[k];
+            let rho_f = rho + (p_up + p_dn) * rho_2k;
+            let drive = (p_up - p_dn) * lane.inv_span + rho_f * (g - acceleration);
             let face = &mut b.faces[k];
-            let u = face.q / area;
             if face.gel_pa > 0.0 {
-                if drive.abs() <= 4.0 * face.gel_pa / b.diameter[k] {
+                if drive.abs() <= face.gel_pa * lane.gel_factor {
                     face.q = 0.0;
                     face.load = 0.0;
                     continue;
                 }
                 face.gel_pa = 0.0;
             }
-            let f = b.pipes[b.table[k]]
-                .friction(u)
-                .ok_or(TransientError::TooFast {
+            let u = face.q * lane.inv_area;
+            let Some(f) = b.pipes[b.table[k]].friction(u) else {
+                return Err(TransientError::TooFast {
                     depth_m: self.depth[e],
                     max_m_s: self.law.max_speed_m_s(),
-                })?;
+                });
+            };
             let u_new = friction_update(u, drive, &f, a);
+            let area = b.area[k];
             face.q = u_new * area;
             let gradient = f.gradient_pa_m + f.slope_pa_s_m2 * (u_new - u);
-            face.load = gradient * area * span;
-            self.friction_work_j += dt * area * span * gradient * 0.5 * (u + u_new);
-            if u_new.abs() < GEL_REST_SPEED_M_S && pipe(v).abs() < GEL_REST_SPEED_M_S {
-                face.rest_s += dt;
-                if let Some(age) = &self.settings.gel_ageing {
-                    face.gel_pa = face.gel_pa.max(age.strength_pa(face.rest_s));
-                }
+            face.load = gradient * area * lane.span;
+            work += area * lane.span * gradient * 0.5 * (u + u_new);
+            if u_new.abs() < GEL_REST_SPEED_M_S && pipe_now.abs() < GEL_REST_SPEED_M_S {
+                rest(face, dt, ageing, ceiling);
             } else {
                 face.rest_s = 0.0;
             }
         }
+        self.friction_work_j += dt * work;
         Ok(())
     }
 
@@ -225,12 +218,13 @@ impl TransientMud {
         let n = self.cells.count;
         let dz = self.cells.dz;
         self.surface_inflow_m3 += dt * self.faces[0].q;
-        for i in 0..n {
-            self.m[i] += dt * (self.faces[i].q - self.faces[i + 1].q);
+        for (m, q) in self.m.iter_mut().zip(self.faces.windows(2)) {
+            *m += dt * (q[0].q - q[1].q);
         }
         // Each shoulder's sweep is shared by the two cells whose centres bracket it, in
         // proportion to its position (as a pressure is read there): the source moves
         // smoothly from cell to cell instead of jumping as the shoulder crosses a face.
+        // Only these cells' volumes change: they are checked here.
         for sh in &self.outer {
             let z = self.depth[sh.node];
             // A shoulder at or above the surface (the string's top) sweeps no mud.
@@ -239,6 +233,14 @@ impl TransientMud {
                 let swept = dt * sh.closed_change_m2 * v[sh.node];
                 self.vol[i] -= swept * (1.0 - w);
                 self.vol[k] -= swept * w;
+                for c in [i, k] {
+                    if !(self.vol[c] > 0.0) {
+                        return Err(TransientError::CellClosed {
+                            depth_m: (c as f64 + 0.5) * dz,
+                            volume_m3: self.vol[c],
+                        });
+                    }
+                }
             }
         }
         if let Some(b) = self.bore.as_mut() {
@@ -253,26 +255,25 @@ impl TransientMud {
             self.m[bit.1] += out * bit.2;
         }
         let limit = self.settings.min_pressure_pa;
-        for i in 0..n {
-            if self.vol[i].is_nan() || self.vol[i] <= 0.0 {
-                return Err(TransientError::CellClosed {
-                    depth_m: (i as f64 + 0.5) * dz,
-                    volume_m3: self.vol[i],
-                });
-            }
-            let p = self.p_static[i]
-                + self.k_eff[i] * (self.m[i] * self.inv_rest[i] / self.vol[i] - 1.0);
-            if p.is_nan() || p < limit {
-                return Err(TransientError::Cavitation {
-                    depth_m: (i as f64 + 0.5) * dz,
-                    pressure_pa: p,
-                    limit_pa: limit,
-                });
-            }
-            self.p[i] = p;
+        // The equation of state over every cell (a loop the compiler vectorises), then
+        // the vapour limit (NaN fails it too).
+        let cells = self.p[..n]
+            .iter_mut()
+            .zip(&self.p_static[..n])
+            .zip(&self.k_eff[..n])
+            .zip(self.m[..n].iter().zip(&self.inv_rest[..n]).zip(&self.vol[..n]));
+        for (((p, &p_static), &k_eff), ((&m, &inv_rest), &vol)) in cells {
+            *p = p_static + k_eff * (m * inv_rest / vol - 1.0);
+        }
+        if let Some(i) = self.p[..n].iter().position(|&p| !(p >= limit)) {
+            return Err(TransientError::Cavitation {
+                depth_m: (i as f64 + 0.5) * dz,
+                pressure_pa: self.p[i],
+                limit_pa: limit,
+            });
         }
         if let Some(b) = &self.bore {
-            if let Some(k) = b.p.iter().position(|&p| p.is_nan() || p < limit) {
+            if let Some(k) = b.p.iter().position(|&p| !(p >= limit)) {
                 let (e, w) = b.at[k];
                 return Err(TransientError::Cavitation {
                     depth_m: self.depth[e] * (1.0 - w) + self.depth[e + 1] * w,
@@ -316,6 +317,140 @@ impl TransientMud {
             let (e, w) = b.at[k];
             force_up[e] -= face.load * (1.0 - w);
             force_up[e + 1] -= face.load * w;
+        }
+    }
+}
+
+/// A face at rest for one more step: its time at rest grows and its gel re-forms by the
+/// gel law, evaluated only while the gel is below the law's ceiling (the strength after
+/// any time at rest, which the law never passes).
+#[inline]
+fn rest(face: &mut Face, dt: f64, ageing: Option<&GelAgeing>, ceiling_pa: f64) {
+    face.rest_s += dt;
+    if face.gel_pa < ceiling_pa {
+        if let Some(age) = ageing {
+            face.gel_pa = face.gel_pa.max(age.strength_pa(face.rest_s));
+        }
+    }
+}
+
+/// What the step reads of a conduit of the annulus (hole kind x pipe OD kind, or the
+/// hole alone): areas, the gel's holding factor and the friction table.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Conduit {
+    area: f64,
+    inv_area: f64,
+    /// 4/D (D the hydraulic diameter): a gel of strength tau_g holds 4 tau_g/D Pa/m.
+    gel_factor: f64,
+    /// pi D_p (0 without pipe): the wetted perimeter of the pipe.
+    perimeter: f64,
+    /// Index into the gaps (annulus) or the hole's pipe tables (no pipe).
+    table: usize,
+}
+
+/// An annulus face's fixed part: its span, and where its conduits start.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct AnnulusLane {
+    span: f64,
+    inv_span: f64,
+    /// First of the face's hole kind's conduits in [`Lanes::conduits`] (plus the OD kind).
+    conduits: usize,
+    /// The face's conduit without pipe in [`Lanes::hole`].
+    hole: usize,
+}
+
+/// A bore face's fixed part.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct BoreLane {
+    span: f64,
+    inv_span: f64,
+    inv_area: f64,
+    gel_factor: f64,
+}
+
+/// What the step would otherwise recompute at every face and step, though it is fixed:
+/// the annulus faces are fixed in the hole (their casing or open hole, span), the bore's on
+/// the pipe, and the conduits are one per hole kind and pipe OD.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Lanes {
+    annulus: Vec<AnnulusLane>,
+    conduits: Vec<Conduit>,
+    hole: [Conduit; 2],
+    bore: Vec<BoreLane>,
+    /// The gel law's ceiling (no ageing: minus infinity, the gel never re-forms).
+    gel_ceiling_pa: f64,
+}
+
+impl Lanes {
+    /// The lanes of `model` (its annulus, conduits and bore built).
+    pub(super) fn new(model: &TransientMud) -> Self {
+        let hole = &model.hole;
+        let hole_d = [hole.casing_inner_diameter_m, hole.hole_diameter_m];
+        let kinds = model.od_kinds;
+        let mut od_of_kind = vec![0.0; kinds];
+        for (&k, &od) in model.od_kind.iter().zip(&model.od) {
+            od_of_kind[k] = od;
+        }
+        let conduits = (0..2)
+            .flat_map(|hk| od_of_kind.iter().enumerate().map(move |(k, &od)| (hk, k, od)))
+            .map(|(hk, k, od)| {
+                let area = circle_area(hole_d[hk]) - circle_area(od);
+                Conduit {
+                    area,
+                    inv_area: 1.0 / area,
+                    gel_factor: 4.0 / (hole_d[hk] - od),
+                    perimeter: PI * od,
+                    table: hk * kinds + k,
+                }
+            })
+            .collect();
+        let hole_conduit = |hk: usize| {
+            let area = circle_area(hole_d[hk]);
+            Conduit {
+                area,
+                inv_area: 1.0 / area,
+                gel_factor: 4.0 / hole_d[hk],
+                perimeter: 0.0,
+                table: hk,
+            }
+        };
+        let cells = &model.cells;
+        let annulus = (0..=cells.count)
+            .map(|j| {
+                let hk = usize::from(!hole.cased(j as f64 * cells.dz));
+                let span = cells.face_span(j);
+                AnnulusLane {
+                    span,
+                    inv_span: 1.0 / span,
+                    conduits: hk * kinds,
+                    hole: hk,
+                }
+            })
+            .collect();
+        let bore = model.bore.as_ref().map_or(Vec::new(), |b| {
+            (0..=b.cells.count)
+                .map(|k| {
+                    let span = b.cells.face_span(k);
+                    BoreLane {
+                        span,
+                        inv_span: 1.0 / span,
+                        inv_area: 1.0 / b.area[k],
+                        gel_factor: 4.0 / b.diameter[k],
+                    }
+                })
+                .collect()
+        });
+        let gel_ceiling_pa = model
+            .settings
+            .gel_ageing
+            .as_ref()
+            .map_or(f64::NEG_INFINITY, |age| age.strength_pa(f64::MAX));
+        Self {
+            annulus,
+            conduits,
+            hole: [hole_conduit(0), hole_conduit(1)],
+            bore,
+            gel_ceiling_pa,
         }
     }
 }

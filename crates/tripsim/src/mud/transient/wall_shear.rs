@@ -62,6 +62,9 @@ const SLOT_U_NODES: usize = 97;
 const PIPE_U_NODES: usize = 2049;
 /// Nodes of a turbulence factor table along sqrt(tau_w).
 const TURBULENCE_NODES: usize = 1025;
+/// Departure of the turbulence factor from 1 taken as round-off (a few units in the last
+/// place): below the first node beyond it the factor is 1.
+const LAMINAR_FACTOR_ROUND_OFF: f64 = 1e-15;
 /// Speed below which the secant coefficient G/w is taken at this speed (m/s): the limit at
 /// rest, finite for a Newtonian mud and very large for a yield stress (the plug holds).
 const REST_SPEED_M_S: f64 = 1e-12;
@@ -73,16 +76,38 @@ struct Slot {
     m: f64,
     /// K^m.
     k_m: f64,
+    /// (K^m)^n (K up to round-off), for the stress of simple shear.
+    k_mn: f64,
     h: f64,
 }
 
 impl Slot {
+    fn new(tau_y: f64, m: f64, k_m: f64, h: f64) -> Self {
+        Self {
+            tau_y,
+            m,
+            k_m,
+            k_mn: k_m.powf(1.0 / m),
+            h,
+        }
+    }
+
+    /// s^(m+1): a product for a Bingham mud (m = 1), the power function otherwise.
+    #[inline]
+    fn pow_m1(&self, s: f64) -> f64 {
+        if self.m == 1.0 {
+            s * s
+        } else {
+            s.powf(self.m + 1.0)
+        }
+    }
+
     fn gamma1(&self, tau: f64) -> f64 {
         let s = tau.abs() - self.tau_y;
         if s <= 0.0 {
             return 0.0;
         }
-        plastic_flow::pow_index(s, self.m + 1.0) / ((self.m + 1.0) * self.k_m)
+        self.pow_m1(s) / ((self.m + 1.0) * self.k_m)
     }
 
     fn gamma2(&self, tau: f64) -> f64 {
@@ -90,7 +115,7 @@ impl Slot {
         if s <= 0.0 {
             return 0.0;
         }
-        let s1 = plastic_flow::pow_index(s, self.m + 1.0);
+        let s1 = self.pow_m1(s);
         tau.signum() * (s1 * s / (self.m + 2.0) + self.tau_y * s1 / (self.m + 1.0)) / self.k_m
     }
 
@@ -100,7 +125,7 @@ impl Slot {
             return 0.0;
         }
         let n = 1.0 / self.m;
-        rate.signum() * (self.tau_y + self.k_m.powf(n) * plastic_flow::pow_index(rate.abs(), n))
+        rate.signum() * (self.tau_y + self.k_mn * plastic_flow::pow_index(rate.abs(), n))
     }
 
     /// u(h) - u(0) at gradient g != 0 and pipe stress tau0.
@@ -177,12 +202,7 @@ pub fn exact_slot(tau_y: f64, n: f64, k: f64, h: f64, p: f64, v: f64) -> (f64, f
         return (-g, -t);
     }
     let m = 1.0 / n;
-    let slot = Slot {
-        tau_y,
-        m,
-        k_m: plastic_flow::pow_index(k, m),
-        h,
-    };
+    let slot = Slot::new(tau_y, m, plastic_flow::pow_index(k, m), h);
     let w = v - 0.5 * p;
     if w == 0.0 {
         return (0.0, slot.stress_of_rate(-p / h));
@@ -220,10 +240,15 @@ pub struct SlotTable {
     exponent: f64,
     n: f64,
     u_max: f64,
-    du: f64,
+    /// 1/du (du the spacing of u), and exponent/du (the u-derivative's factor).
+    inv_du: f64,
+    exponent_inv_du: f64,
     /// Rows of u (one row, at s = 1, for a homogeneous law), each of r; (G, tau_0).
     values: Vec<[f64; 2]>,
     homogeneous: bool,
+    /// G(0+) of a plug between walls at rest: the r = 1 column's limit at rest (0 for a
+    /// homogeneous law).
+    onset: f64,
 }
 
 impl SlotTable {
@@ -252,13 +277,20 @@ impl SlotTable {
                 values.push([g, t]);
             }
         }
+        let onset = if homogeneous {
+            0.0
+        } else {
+            values[SLOT_R_NODES - 1][0]
+        };
         Self {
             exponent,
             n,
             u_max,
-            du,
+            inv_du: 1.0 / du,
+            exponent_inv_du: exponent / du,
             values,
             homogeneous,
+            onset,
         }
     }
 
@@ -267,50 +299,57 @@ impl SlotTable {
         self.u_max.powf(1.0 / self.exponent)
     }
 
-    /// (G, tau_0, dG/dw, G(0+)) at dimensionless (P >= 0, w), |w| + P within the table.
+    /// (G, tau_0, dG/dw, G(0+)) at dimensionless (P >= 0, w), |w| + P within the table:
+    /// bilinear in (r, u), one division (1/s) and one root (u) per evaluation.
     #[inline]
     fn eval(&self, p: f64, w: f64) -> [f64; 4] {
         let s = (w.abs() + p).max(REST_SPEED_M_S);
+        let inv_s = 1.0 / s;
         let sign = if w < 0.0 { -1.0 } else { 1.0 };
-        // Position in u and d(value)/ds along it.
-        let (j, fu, scale, dscale_ds, du_ds) = if self.homogeneous {
-            let sn = plastic_flow::pow_index(s, self.n);
-            (0, 0.0, sn, self.n * sn / s, 0.0)
-        } else {
-            let u = if self.exponent == 0.5 {
-                s.sqrt()
-            } else {
-                s.powf(self.exponent)
-            };
-            let x = u / self.du;
-            let j = (x as usize).min(SLOT_U_NODES - 2);
-            (j, x - j as f64, 1.0, 0.0, self.exponent * u / s / self.du)
-        };
-        let r = w / s;
+        let r = w * inv_s;
         let half = (SLOT_R_NODES - 1) as f64 / 2.0;
         let y = (r + 1.0) * half;
         let i = (y as usize).min(SLOT_R_NODES - 2);
         let fr = y - i as f64;
-        let at = |jj: usize, ii: usize| self.values[jj * SLOT_R_NODES + ii];
-        let lerp = |ii: usize, c: usize| at(j, ii)[c] * (1.0 - fu) + at(j + 1, ii)[c] * fu;
-        let base = lerp(i, 0) * (1.0 - fr) + lerp(i + 1, 0) * fr;
-        let g = scale * base;
-        let t = scale * (lerp(i, 1) * (1.0 - fr) + lerp(i + 1, 1) * fr);
-        // dG/dw = dG/dr p/s^2 + dG/ds sgn(w).
-        let dg_dr = scale * (lerp(i + 1, 0) - lerp(i, 0)) * half;
-        let dg_ds = if self.homogeneous {
-            dscale_ds * base
+        if self.homogeneous {
+            let sn = plastic_flow::pow_index(s, self.n);
+            let [g0, t0] = self.values[i];
+            let [g1, t1] = self.values[i + 1];
+            let base = g0 * (1.0 - fr) + g1 * fr;
+            let g = sn * base;
+            let t = sn * (t0 * (1.0 - fr) + t1 * fr);
+            // dG/dw = dG/dr p/s^2 + dG/ds sgn(w), dG/ds = n s^(n-1) g(r).
+            let dg_dr = sn * (g1 - g0) * half;
+            let dg_ds = self.n * sn * inv_s * base;
+            let slope = dg_dr * p * inv_s * inv_s + dg_ds * sign;
+            return [g, t, slope.max(0.0), 0.0];
+        }
+        let u = if self.exponent == 0.5 {
+            s.sqrt()
         } else {
-            let du_part = |ii: usize| at(j + 1, ii)[0] - at(j, ii)[0];
-            (du_part(i) * (1.0 - fr) + du_part(i + 1) * fr) * du_ds
+            s.powf(self.exponent)
         };
-        let slope = dg_dr * p / (s * s) + dg_ds * sign;
+        let x = u * self.inv_du;
+        let j = (x as usize).min(SLOT_U_NODES - 2);
+        let fu = x - j as f64;
+        let du_ds = self.exponent_inv_du * u * inv_s;
+        let row = j * SLOT_R_NODES + i;
+        let [a0, b0] = self.values[row];
+        let [a1, b1] = self.values[row + 1];
+        let [c0, d0] = self.values[row + SLOT_R_NODES];
+        let [c1, d1] = self.values[row + SLOT_R_NODES + 1];
+        // Along u at the two r nodes, then along r.
+        let g_lo = a0 * (1.0 - fu) + c0 * fu;
+        let g_hi = a1 * (1.0 - fu) + c1 * fu;
+        let t_lo = b0 * (1.0 - fu) + d0 * fu;
+        let t_hi = b1 * (1.0 - fu) + d1 * fu;
+        let g = g_lo * (1.0 - fr) + g_hi * fr;
+        let t = t_lo * (1.0 - fr) + t_hi * fr;
+        let dg_dr = (g_hi - g_lo) * half;
+        let dg_ds = ((c0 - a0) * (1.0 - fr) + (c1 - a1) * fr) * du_ds;
+        let slope = dg_dr * p * inv_s * inv_s + dg_ds * sign;
         // A plug between walls at rest: the onset at rest is the r = 1 column's limit.
-        let onset = if p == 0.0 && !self.homogeneous {
-            at(0, SLOT_R_NODES - 1)[0]
-        } else {
-            0.0
-        };
+        let onset = if p == 0.0 { self.onset } else { 0.0 };
         [g, t, slope.max(0.0), onset]
     }
 }
@@ -319,8 +358,10 @@ impl SlotTable {
 /// sqrt(tau_w) (module documentation, "Turbulence").
 #[derive(Clone, Debug)]
 struct Turbulence {
-    d: f64,
-    step: f64,
+    /// D/(4 step^2): the table's position squared per Pa/m of gradient.
+    position_sq_per_gradient: f64,
+    /// Gradient below which the factor is 1 (laminar: every node up to its interval is 1).
+    laminar_below_pa_m: f64,
     factor: Vec<f64>,
 }
 
@@ -340,13 +381,31 @@ impl Turbulence {
                 let re = 8.0 * rho * v * v / tau;
                 api_friction_factor(re, n) * re / 16.0
             })
-            .collect();
-        Self { d, step, factor }
+            .collect::<Vec<f64>>();
+        let position_sq_per_gradient = 0.25 * d / (step * step);
+        // Nodes 0..=k are 1 to round-off (the API blend departs from the laminar factor
+        // smoothly, by less than 1e-15 well inside laminar flow): positions below k
+        // interpolate between ones.
+        let k = factor
+            .iter()
+            .take_while(|&&f| (f - 1.0).abs() <= LAMINAR_FACTOR_ROUND_OFF)
+            .count()
+            .saturating_sub(1);
+        let laminar_below_pa_m = (k as f64).powi(2) / position_sq_per_gradient * (1.0 - 1e-9);
+        Self {
+            position_sq_per_gradient,
+            laminar_below_pa_m,
+            factor,
+        }
     }
 
     #[inline]
     fn at(&self, gradient: f64) -> f64 {
-        let x = (0.25 * gradient.abs() * self.d).sqrt() / self.step;
+        let g = gradient.abs();
+        if g < self.laminar_below_pa_m {
+            return 1.0;
+        }
+        let x = (g * self.position_sq_per_gradient).sqrt();
         let i = x as usize;
         if i + 1 >= self.factor.len() {
             return *self.factor.last().unwrap_or(&1.0);
@@ -360,9 +419,11 @@ impl Turbulence {
 /// factor of its hydraulic diameter.
 #[derive(Clone, Debug)]
 pub struct AnnulusFriction {
-    u_star: f64,
     tau_star: f64,
-    h: f64,
+    /// 1/U*, tau*/h (the gradient's scale) and tau*/(h U*) (the slope's).
+    inv_u_star: f64,
+    gradient_scale: f64,
+    slope_scale: f64,
     turbulence: Option<Turbulence>,
 }
 
@@ -453,10 +514,12 @@ impl FrictionLaw {
             hydraulic_diameter_m: 2.0 * h,
         };
         let tau_max = 4.0 * plastic_flow::wall_stress_pa(geometry, tau_y, n, k, self.max_speed_m_s);
+        let gradient_scale = tau_star / h;
         AnnulusFriction {
-            u_star,
             tau_star,
-            h,
+            inv_u_star: 1.0 / u_star,
+            gradient_scale,
+            slope_scale: gradient_scale / u_star,
             turbulence: self.turbulence(geometry, tau_max),
         }
     }
@@ -476,6 +539,8 @@ impl FrictionLaw {
             return PipeTable {
                 exponent,
                 du,
+                inv_du: 1.0 / du,
+                exponent_inv_du: exponent / du,
                 gradient: Vec::new(),
                 power_law: Some((
                     4.0 * plastic_flow::wall_stress_pa(geometry, 0.0, n, k, 1.0) / d,
@@ -498,6 +563,8 @@ impl FrictionLaw {
         PipeTable {
             exponent,
             du,
+            inv_du: 1.0 / du,
+            exponent_inv_du: exponent / du,
             gradient,
             power_law: None,
             turbulence: None,
@@ -521,17 +588,17 @@ impl FrictionLaw {
         if w.abs() + p > self.max_speed_m_s {
             return None;
         }
-        let [g, mut t, slope, onset] = slot.eval(p / a.u_star, w / a.u_star);
+        let [g, mut t, slope, onset] = slot.eval(p * a.inv_u_star, w * a.inv_u_star);
         if w.abs() + p <= REST_SPEED_M_S {
             // Mud and pipe at rest: the stress on the pipe is whatever holds it (within
             // the yield stress), none from the mud's motion.
             t = 0.0;
         }
-        let gs = a.tau_star / a.h;
+        let gs = a.gradient_scale;
         let mut out = Friction {
             gradient_pa_m: sign * g * gs,
             pipe_stress_pa: sign * t * a.tau_star,
-            slope_pa_s_m2: slope * gs / a.u_star,
+            slope_pa_s_m2: slope * a.slope_scale,
             onset_pa_m: onset * gs,
         };
         if let Some(turb) = &a.turbulence {
@@ -551,6 +618,9 @@ impl FrictionLaw {
 pub struct PipeTable {
     exponent: f64,
     du: f64,
+    /// 1/du, exponent/du.
+    inv_du: f64,
+    exponent_inv_du: f64,
     gradient: Vec<f64>,
     /// (C, n) of a mud without yield stress.
     power_law: Option<(f64, f64)>,
@@ -587,14 +657,15 @@ impl PipeTable {
         } else {
             s.powf(self.exponent)
         };
-        let x = u / self.du;
+        let x = u * self.inv_du;
         let j = x as usize;
         if j + 1 >= self.gradient.len() {
             return None;
         }
         let f = x - j as f64;
-        let g = self.gradient[j] * (1.0 - f) + self.gradient[j + 1] * f;
-        let slope = (self.gradient[j + 1] - self.gradient[j]) / self.du * self.exponent * u / s;
+        let (g0, g1) = (self.gradient[j], self.gradient[j + 1]);
+        let g = g0 * (1.0 - f) + g1 * f;
+        let slope = (g1 - g0) * self.exponent_inv_du * u / s;
         Some(Friction {
             gradient_pa_m: if v == 0.0 { 0.0 } else { g * v.signum() },
             pipe_stress_pa: 0.0,
