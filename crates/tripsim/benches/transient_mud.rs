@@ -1,8 +1,10 @@
 //! Speed of the transient mud model ([`tripsim::mud::transient`]): a 4500 m string (5 in
 //! pipe, 200 m of 6 1/2 in collars) in a hole cased to 2000 m, 10 m cells, a Bingham mud,
 //! driven kinematically at 2 ms steps (the string's Courant step on 10 m elements), closed
-//! end and open end (the bore adds its cells). The cost per cell and step is printed: run
-//! time / (cells x steps) (the driver's node velocities cost about 1 ns of it), by the wall clock and by the thread's own CPU time (Linux
+//! end and open end (the bore adds its cells), after a first run that builds the rows of
+//! the slot table its speeds reach (the table is built lazily). The cost per cell and step
+//! is printed: run time / (cells x steps) (the driver's node velocities cost about 1 ns of
+//! it), by the wall clock and by the thread's own CPU time (Linux
 //! `/proc/thread-self/schedstat`; robust on a shared machine).
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -77,6 +79,10 @@ fn transient(c: &mut Criterion) {
         let fresh = TransientMud::new(&string, &hole, &settings).expect("model");
         let build = built.elapsed().as_secs_f64();
         let cells = fresh.annulus_cells().count + fresh.bore_pressures_pa().len();
+        // A first run builds the slot table's rows its speeds reach (shared by the clones).
+        let cold = std::time::Instant::now();
+        run(&mut fresh.clone(), nodes);
+        let cold = cold.elapsed().as_secs_f64();
         let mut model = fresh.clone();
         let cpu0 = thread_cpu_s();
         let started = std::time::Instant::now();
@@ -85,8 +91,9 @@ fn transient(c: &mut Criterion) {
         let cpu = cpu0.and_then(|c0| Some(thread_cpu_s()? - c0));
         let cell_steps = (cells * STEPS) as f64;
         eprintln!(
-            "{end:?} end: {cells} cells, built in {build:.3} s; {STEPS} steps {once:.3} s = \
-             {:.1} ns per cell and step{}",
+            "{end:?} end: {cells} cells, built in {build:.3} s (first run {cold:.3} s, with \
+             the table rows it reaches); {STEPS} steps {once:.3} s = {:.1} ns per cell and \
+             step{}",
             once / cell_steps * 1e9,
             cpu.map_or(String::new(), |c| format!(
                 " ({:.1} ns of the thread's CPU)",

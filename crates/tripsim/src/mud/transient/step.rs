@@ -75,6 +75,10 @@ impl TransientMud {
         }
     }
 
+    /// The annulus faces' flows, in three passes over the faces, each short enough that
+    /// the processor overlaps many faces' divisions and roots (one long pass waits for
+    /// each face's chain of them in turn): the drive and the gel of every face; the
+    /// friction of the flowing faces; their new flows.
     fn annulus_faces(&mut self, dt: f64, v: &[f64]) -> Result<(), TransientError> {
         self.locate_faces();
         let rho = self.settings.density_kg_m3;
@@ -84,66 +88,90 @@ impl TransientMud {
         let rho_g_2k = rho_g / (2.0 * self.k_mud);
         let a = dt / rho;
         let ageing = self.settings.gel_ageing.as_ref();
+        // The scratch taken out of the lanes for the step, and put back.
+        let mut flowing = std::mem::take(&mut self.lanes.flowing);
+        let mut friction = std::mem::take(&mut self.lanes.friction);
         let lanes = &self.lanes;
-        let (law, gaps, hole_pipe) = (&self.law, &self.gaps, &self.hole_pipe);
+        let ceiling = lanes.gel_ceiling_pa;
         let (od_kind, p, face_at) = (&self.od_kind, &self.p, &self.face_at);
-        let mut work = 0.0;
         let n = self.cells.count;
+        flowing.clear();
         // Faces 0..n: the surface to the last cell's top (face n, the hole bottom, is closed).
         for (j, (face, lane)) in self.faces[..n].iter_mut().zip(&lanes.annulus).enumerate() {
-            let at = face_at[j];
-            let (conduit, pipe) = match at {
+            let (conduit, pipe) = match face_at[j] {
                 Some((e, w)) => (
-                    &lanes.conduits[lane.conduits + od_kind[e]],
+                    lane.conduits + od_kind[e],
                     -(v[e] * (1.0 - w) + v[e + 1] * w),
                 ),
-                None => (&lanes.hole[lane.hole], 0.0),
+                None => (usize::MAX - lane.hole, 0.0),
             };
+            let c = lanes.conduit(conduit);
             let p_up = if j == 0 { 0.0 } else { p[j - 1] };
             let p_dn = p[j];
             let drive = (p_up - p_dn) * lane.inv_span + rho_g + (p_up + p_dn) * rho_g_2k;
-            let pipe_at_rest = pipe.abs() < GEL_REST_SPEED_M_S;
             if face.gel_pa > 0.0 {
-                if drive.abs() <= face.gel_pa * conduit.gel_factor {
+                if drive.abs() <= face.gel_pa * c.gel_factor {
                     face.q = 0.0;
                     // The gel sheared at the moving pipe's wall.
                     face.load = if pipe != 0.0 {
-                        -face.gel_pa * pipe.signum() * conduit.perimeter * lane.span
+                        -face.gel_pa * pipe.signum() * c.perimeter * lane.span
                     } else {
                         0.0
                     };
-                    if pipe_at_rest {
-                        rest(face, dt, ageing, lanes.gel_ceiling_pa);
+                    if pipe.abs() < GEL_REST_SPEED_M_S {
+                        rest(face, dt, ageing, ceiling);
                     }
                     continue;
                 }
                 face.gel_pa = 0.0;
             }
-            let u = face.q * conduit.inv_area;
-            let (friction, drag) = match at {
-                Some(_) => (
-                    law.annulus_friction(&gaps[conduit.table], pipe, u),
-                    0.5 * pipe,
-                ),
-                None => (hole_pipe[conduit.table].friction(u), 0.0),
+            flowing.push(Flowing {
+                face: j,
+                conduit,
+                pipe,
+                u: face.q * c.inv_area,
+                drive,
+            });
+        }
+        let (law, gaps, hole_pipe) = (&self.law, &self.gaps, &self.hole_pipe);
+        friction.clear();
+        for f in flowing.iter() {
+            let value = if f.conduit < lanes.conduits.len() {
+                law.annulus_friction(&gaps[lanes.conduits[f.conduit].table], f.pipe, f.u)
+            } else {
+                hole_pipe[usize::MAX - f.conduit].friction(f.u)
             };
-            let Some(f) = friction else {
+            let Some(value) = value else {
                 return Err(TransientError::TooFast {
-                    depth_m: j as f64 * self.cells.dz,
+                    depth_m: f.face as f64 * self.cells.dz,
                     max_m_s: law.max_speed_m_s(),
                 });
             };
-            let u_new = drag + friction_update(u - drag, drive, &f, a);
-            face.q = u_new * conduit.area;
-            face.load = f.pipe_stress_pa * conduit.perimeter * lane.span;
-            work += conduit.area * lane.span * f.gradient_pa_m * 0.5 * (u + u_new);
-            if u_new.abs() < GEL_REST_SPEED_M_S && pipe_at_rest {
-                rest(face, dt, ageing, lanes.gel_ceiling_pa);
+            friction.push(value);
+        }
+        let mut work = 0.0;
+        for (f, fr) in flowing.iter().zip(friction.iter()) {
+            let c = lanes.conduit(f.conduit);
+            let lane = &lanes.annulus[f.face];
+            let face = &mut self.faces[f.face];
+            let drag = if f.conduit < lanes.conduits.len() {
+                0.5 * f.pipe
+            } else {
+                0.0
+            };
+            let u_new = drag + friction_update(f.u - drag, f.drive, fr, a);
+            face.q = u_new * c.area;
+            face.load = fr.pipe_stress_pa * c.perimeter * lane.span;
+            work += c.area * lane.span * fr.gradient_pa_m * 0.5 * (f.u + u_new);
+            if u_new.abs() < GEL_REST_SPEED_M_S && f.pipe.abs() < GEL_REST_SPEED_M_S {
+                rest(face, dt, ageing, ceiling);
             } else {
                 face.rest_s = 0.0;
             }
         }
         self.friction_work_j += dt * work;
+        self.lanes.flowing = flowing;
+        self.lanes.friction = friction;
         Ok(())
     }
 
@@ -261,7 +289,12 @@ impl TransientMud {
             .iter_mut()
             .zip(&self.p_static[..n])
             .zip(&self.k_eff[..n])
-            .zip(self.m[..n].iter().zip(&self.inv_rest[..n]).zip(&self.vol[..n]));
+            .zip(
+                self.m[..n]
+                    .iter()
+                    .zip(&self.inv_rest[..n])
+                    .zip(&self.vol[..n]),
+            );
         for (((p, &p_static), &k_eff), ((&m, &inv_rest), &vol)) in cells {
             *p = p_static + k_eff * (m * inv_rest / vol - 1.0);
         }
@@ -379,9 +412,32 @@ pub(super) struct Lanes {
     bore: Vec<BoreLane>,
     /// The gel law's ceiling (no ageing: minus infinity, the gel never re-forms).
     gel_ceiling_pa: f64,
+    /// This step's flowing faces and their friction (scratch of [`TransientMud::step`]).
+    flowing: Vec<Flowing>,
+    friction: Vec<wall_shear::Friction>,
+}
+
+/// A flowing annulus face between the step's passes.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Flowing {
+    face: usize,
+    /// Index into [`Lanes::conduits`], or usize::MAX less the hole kind (no pipe).
+    conduit: usize,
+    pipe: f64,
+    u: f64,
+    drive: f64,
 }
 
 impl Lanes {
+    /// Conduit `index` (of the annulus, or usize::MAX less a hole kind: the hole alone).
+    #[inline]
+    fn conduit(&self, index: usize) -> &Conduit {
+        match self.conduits.get(index) {
+            Some(c) => c,
+            None => &self.hole[usize::MAX - index],
+        }
+    }
+
     /// The lanes of `model` (its annulus, conduits and bore built).
     pub(super) fn new(model: &TransientMud) -> Self {
         let hole = &model.hole;
@@ -392,7 +448,12 @@ impl Lanes {
             od_of_kind[k] = od;
         }
         let conduits = (0..2)
-            .flat_map(|hk| od_of_kind.iter().enumerate().map(move |(k, &od)| (hk, k, od)))
+            .flat_map(|hk| {
+                od_of_kind
+                    .iter()
+                    .enumerate()
+                    .map(move |(k, &od)| (hk, k, od))
+            })
             .map(|(hk, k, od)| {
                 let area = circle_area(hole_d[hk]) - circle_area(od);
                 Conduit {
@@ -451,6 +512,61 @@ impl Lanes {
             hole: [hole_conduit(0), hole_conduit(1)],
             bore,
             gel_ceiling_pa,
+            flowing: Vec::with_capacity(cells.count),
+            friction: Vec::with_capacity(cells.count),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mud::gel::GelAgeing;
+    use crate::mud::rheology::Rheology;
+
+    /// The step's fixed values of 5 in pipe (OD 0.127 m) in a hole cased (ID 0.2205 m) to
+    /// 100 m and drilled 0.2159 m below, by hand: casing annulus area pi/4 (0.2205^2 -
+    /// 0.127^2) = 0.785398 0.0324913 = 0.0255186 m2, gel factor 4/(0.2205 - 0.127) = 42.7807
+    /// 1/m; open hole
+    /// pi/4 (0.2159^2 - 0.127^2) = 0.785398 0.0304838 = 0.0239419 m2, 4/0.0889 = 44.9944
+    /// 1/m; the pipe's
+    /// perimeter pi 0.127 = 0.398982 m; the log gel law's ceiling its last reading, 9 Pa.
+    #[test]
+    fn lanes_hold_the_conduits_by_hand() {
+        let n = 20;
+        let string = StringLayout {
+            node_depth_m: (0..=n).map(|i| 10.0 * i as f64).collect(),
+            element_od_m: vec![0.127; n],
+            element_id_m: vec![0.1086; n],
+            youngs_modulus_pa: 2.07e11,
+        };
+        let hole = HoleLayout {
+            casing_inner_diameter_m: 0.2205,
+            casing_shoe_depth_m: 100.0,
+            hole_diameter_m: 0.2159,
+            hole_depth_m: 300.0,
+        };
+        let rheology = Rheology::Bingham {
+            plastic_viscosity_pa_s: 0.016,
+            yield_point_pa: 7.2,
+        };
+        let mut s = TransientSettings::typical(rheology, 1260.0, PipeEnd::Closed);
+        s.gel_ageing = Some(GelAgeing::log(3.0, 9.0, None).unwrap());
+        let model = TransientMud::new(&string, &hole, &s).unwrap();
+        let lanes = &model.lanes;
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-5;
+        let cased = &lanes.conduits[lanes.annulus[5].conduits];
+        let open = &lanes.conduits[lanes.annulus[20].conduits];
+        assert!(close(cased.area, 0.0255186), "{}", cased.area);
+        assert!(close(cased.gel_factor, 42.7807), "{}", cased.gel_factor);
+        assert!(close(open.area, 0.0239419), "{}", open.area);
+        assert!(close(open.gel_factor, 44.9944), "{}", open.gel_factor);
+        assert!(close(open.perimeter, 0.398982), "{}", open.perimeter);
+        assert!(close(cased.area * cased.inv_area, 1.0));
+        // Faces 0..10 in the casing, 10.. in the open hole (10 m cells, the shoe at 100 m).
+        assert_eq!(lanes.annulus[9].hole, 0);
+        assert_eq!(lanes.annulus[10].hole, 1);
+        assert!(close(lanes.annulus[0].span, 5.0) && close(lanes.annulus[1].span, 10.0));
+        assert_eq!(lanes.gel_ceiling_pa, 9.0);
     }
 }

@@ -53,6 +53,7 @@
 
 use crate::mud::plastic_flow;
 use crate::mud::rheology::{api_friction_factor, FlowGeometry, FlowModel, Rheology};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Nodes of the slot table across r in [-1, 1].
 const SLOT_R_NODES: usize = 129;
@@ -239,17 +240,26 @@ pub fn exact_slot(tau_y: f64, n: f64, k: f64, h: f64, p: f64, v: f64) -> (f64, f
 pub struct SlotTable {
     exponent: f64,
     n: f64,
+    yield_ratio: f64,
     u_max: f64,
-    /// 1/du (du the spacing of u), and exponent/du (the u-derivative's factor).
+    du: f64,
+    /// 1/du, and exponent/du (the u-derivative's factor).
     inv_du: f64,
     exponent_inv_du: f64,
-    /// Rows of u (one row, at s = 1, for a homogeneous law), each of r; (G, tau_0).
-    values: Vec<[f64; 2]>,
+    /// Rows of u (two equal rows, at s = 1, for a homogeneous law), each of r; (G, tau_0).
+    /// A row of a yield-stress law is built when a look-up first reaches it (a trip's
+    /// speeds use a fraction of the rows), once, and shared by the table's clones.
+    rows: Arc<[OnceLock<Box<[[f64; 2]]>>]>,
     homogeneous: bool,
     /// G(0+) of a plug between walls at rest: the r = 1 column's limit at rest (0 for a
     /// homogeneous law).
     onset: f64,
 }
+
+/// Slot tables built so far (the last [`SLOT_TABLES_KEPT`]), by (n, tau_y/tau*, s_max):
+/// a trip builds a model per stand of the same mud, and each would build the same table.
+static SLOT_TABLES: Mutex<Vec<SlotTable>> = Mutex::new(Vec::new());
+const SLOT_TABLES_KEPT: usize = 8;
 
 impl SlotTable {
     /// Tabulate the law of flow index `n` with tau_y/tau* = `yield_ratio` (1 or 0) up to
@@ -258,40 +268,77 @@ impl SlotTable {
         let exponent = n / (n + 1.0);
         let homogeneous = yield_ratio == 0.0;
         let u_max = s_max.powf(exponent);
-        let rows = if homogeneous { 2 } else { SLOT_U_NODES };
-        let du = u_max / (rows - 1) as f64;
-        let mut values = Vec::with_capacity(rows * SLOT_R_NODES);
-        for j in 0..rows {
-            // The first row is the limit at rest, taken a hundred-millionth of a node in.
-            let s = if homogeneous {
-                1.0
+        let count = if homogeneous { 2 } else { SLOT_U_NODES };
+        let du = u_max / (count - 1) as f64;
+        let mut table = Self {
+            exponent,
+            n,
+            yield_ratio,
+            u_max,
+            du,
+            inv_du: 1.0 / du,
+            exponent_inv_du: exponent / du,
+            rows: (0..count).map(|_| OnceLock::new()).collect(),
+            homogeneous,
+            onset: 0.0,
+        };
+        if !homogeneous {
+            table.onset = table.row(0)[SLOT_R_NODES - 1][0];
+        }
+        table
+    }
+
+    /// [`Self::new`], or a clone of the same table built before (sharing its rows).
+    pub fn shared(n: f64, yield_ratio: f64, s_max: f64) -> Self {
+        let same = |t: &SlotTable| {
+            t.n.to_bits() == n.to_bits()
+                && t.yield_ratio.to_bits() == yield_ratio.to_bits()
+                && t.u_max.to_bits() == s_max.powf(n / (n + 1.0)).to_bits()
+        };
+        let mut kept = SLOT_TABLES.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(t) = kept.iter().find(|t| same(t)) {
+            return t.clone();
+        }
+        let table = Self::new(n, yield_ratio, s_max);
+        if kept.len() == SLOT_TABLES_KEPT {
+            kept.remove(0);
+        }
+        kept.push(table.clone());
+        table
+    }
+
+    /// Row `j` of the table (built now if no look-up has reached it yet).
+    #[inline]
+    fn row(&self, j: usize) -> &[[f64; 2]] {
+        self.rows[j].get_or_init(|| self.build_row(j))
+    }
+
+    fn build_row(&self, j: usize) -> Box<[[f64; 2]]> {
+        // The first row is the limit at rest, taken a hundred-millionth of a node in.
+        let s = if self.homogeneous {
+            1.0
+        } else {
+            let u = if j == 0 {
+                1e-8 * self.du
             } else {
-                let u = if j == 0 { 1e-8 * du } else { j as f64 * du };
-                u.powf(1.0 / exponent)
+                j as f64 * self.du
             };
-            for i in 0..SLOT_R_NODES {
+            u.powf(1.0 / self.exponent)
+        };
+        (0..SLOT_R_NODES)
+            .map(|i| {
                 let r = -1.0 + 2.0 * i as f64 / (SLOT_R_NODES - 1) as f64;
                 let w = r * s;
                 let p = s - w.abs();
-                let (g, t) = exact_slot(yield_ratio, n, 1.0, 1.0, p, w + 0.5 * p);
-                values.push([g, t]);
-            }
-        }
-        let onset = if homogeneous {
-            0.0
-        } else {
-            values[SLOT_R_NODES - 1][0]
-        };
-        Self {
-            exponent,
-            n,
-            u_max,
-            inv_du: 1.0 / du,
-            exponent_inv_du: exponent / du,
-            values,
-            homogeneous,
-            onset,
-        }
+                let (g, t) = exact_slot(self.yield_ratio, self.n, 1.0, 1.0, p, w + 0.5 * p);
+                [g, t]
+            })
+            .collect()
+    }
+
+    /// Rows built so far (of [`SLOT_U_NODES`], or 2 for a homogeneous law).
+    pub fn rows_built(&self) -> usize {
+        self.rows.iter().filter(|r| r.get().is_some()).count()
     }
 
     /// Largest |w| + P tabulated (dimensionless).
@@ -313,8 +360,9 @@ impl SlotTable {
         let fr = y - i as f64;
         if self.homogeneous {
             let sn = plastic_flow::pow_index(s, self.n);
-            let [g0, t0] = self.values[i];
-            let [g1, t1] = self.values[i + 1];
+            let values = self.row(0);
+            let [g0, t0] = values[i];
+            let [g1, t1] = values[i + 1];
             let base = g0 * (1.0 - fr) + g1 * fr;
             let g = sn * base;
             let t = sn * (t0 * (1.0 - fr) + t1 * fr);
@@ -333,11 +381,11 @@ impl SlotTable {
         let j = (x as usize).min(SLOT_U_NODES - 2);
         let fu = x - j as f64;
         let du_ds = self.exponent_inv_du * u * inv_s;
-        let row = j * SLOT_R_NODES + i;
-        let [a0, b0] = self.values[row];
-        let [a1, b1] = self.values[row + 1];
-        let [c0, d0] = self.values[row + SLOT_R_NODES];
-        let [c1, d1] = self.values[row + SLOT_R_NODES + 1];
+        let (lo, hi) = (self.row(j), self.row(j + 1));
+        let [a0, b0] = lo[i];
+        let [a1, b1] = lo[i + 1];
+        let [c0, d0] = hi[i];
+        let [c1, d1] = hi[i + 1];
         // Along u at the two r nodes, then along r.
         let g_lo = a0 * (1.0 - fu) + c0 * fu;
         let g_hi = a1 * (1.0 - fu) + c1 * fu;
@@ -480,7 +528,7 @@ impl FrictionLaw {
                 .iter()
                 .map(|&h| max_speed_m_s / scales(tau_y, n, k, h).1)
                 .fold(0.0, f64::max);
-            SlotTable::new(n, if tau_y > 0.0 { 1.0 } else { 0.0 }, s_max)
+            SlotTable::shared(n, if tau_y > 0.0 { 1.0 } else { 0.0 }, s_max)
         });
         Self {
             rheology: *rheology,
@@ -490,6 +538,11 @@ impl FrictionLaw {
             slot,
             frictionless,
         }
+    }
+
+    /// The mud's slot table (none for a frictionless mud).
+    pub fn slot_table(&self) -> Option<&SlotTable> {
+        self.slot.as_ref()
     }
 
     /// Largest |V - P/2| + |P| the tables cover, m/s.
@@ -672,5 +725,35 @@ impl PipeTable {
             slope_pa_s_m2: slope.max(0.0),
             onset_pa_m: self.gradient[0],
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A yield-stress table builds a row of u when a look-up first reaches it, and the
+    /// table of the same law asked for again shares its rows (built once). At a node the
+    /// look-up is the exact law there: the Bingham slot at r = 0.5625 (node 100 of 129),
+    /// u = 40 du (node 40 of 97), to round-off.
+    #[test]
+    fn slot_table_rows_are_built_where_looked_up_and_shared() {
+        // An s_max no other test uses (the kept tables are shared by the whole process).
+        let table = SlotTable::shared(1.0, 1.0, 777.0);
+        assert_eq!(table.rows_built(), 1, "only the row at rest");
+        let u = 40.0 / table.inv_du;
+        let s = u.powf(1.0 / table.exponent);
+        let r = -1.0 + 2.0 * 100.0 / 128.0;
+        let (w, p) = (r * s, s - (r * s).abs());
+        let [g, t, _, _] = table.eval(p, w);
+        let (g_exact, t_exact) = exact_slot(1.0, 1.0, 1.0, 1.0, p, w + 0.5 * p);
+        assert!((g / g_exact - 1.0).abs() < 1e-9, "{g} vs {g_exact}");
+        assert!((t / t_exact - 1.0).abs() < 1e-9, "{t} vs {t_exact}");
+        let built = table.rows_built();
+        assert!((2..=3).contains(&built), "{built} rows");
+        let again = SlotTable::shared(1.0, 1.0, 777.0);
+        assert!(Arc::ptr_eq(&table.rows, &again.rows));
+        assert_eq!(again.rows_built(), built);
+        assert!(built < SLOT_U_NODES);
     }
 }
