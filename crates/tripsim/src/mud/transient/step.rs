@@ -262,7 +262,7 @@ impl TransientMud {
                 self.vol[i] -= swept * (1.0 - w);
                 self.vol[k] -= swept * w;
                 for c in [i, k] {
-                    if !(self.vol[c] > 0.0) {
+                    if self.vol[c].is_nan() || self.vol[c] <= 0.0 {
                         return Err(TransientError::CellClosed {
                             depth_m: (c as f64 + 0.5) * dz,
                             volume_m3: self.vol[c],
@@ -284,7 +284,7 @@ impl TransientMud {
         }
         let limit = self.settings.min_pressure_pa;
         // The equation of state over every cell (a loop the compiler vectorises), then
-        // the vapour limit (NaN fails it too).
+        // the vapour limit.
         let cells = self.p[..n]
             .iter_mut()
             .zip(&self.p_static[..n])
@@ -298,7 +298,7 @@ impl TransientMud {
         for (((p, &p_static), &k_eff), ((&m, &inv_rest), &vol)) in cells {
             *p = p_static + k_eff * (m * inv_rest / vol - 1.0);
         }
-        if let Some(i) = self.p[..n].iter().position(|&p| !(p >= limit)) {
+        if let Some(i) = self.p[..n].iter().position(|&p| p.is_nan() || p < limit) {
             return Err(TransientError::Cavitation {
                 depth_m: (i as f64 + 0.5) * dz,
                 pressure_pa: self.p[i],
@@ -306,7 +306,7 @@ impl TransientMud {
             });
         }
         if let Some(b) = &self.bore {
-            if let Some(k) = b.p.iter().position(|&p| !(p >= limit)) {
+            if let Some(k) = b.p.iter().position(|&p| p.is_nan() || p < limit) {
                 let (e, w) = b.at[k];
                 return Err(TransientError::Cavitation {
                     depth_m: self.depth[e] * (1.0 - w) + self.depth[e + 1] * w,

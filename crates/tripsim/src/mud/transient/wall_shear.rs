@@ -249,12 +249,15 @@ pub struct SlotTable {
     /// Rows of u (two equal rows, at s = 1, for a homogeneous law), each of r; (G, tau_0).
     /// A row of a yield-stress law is built when a look-up first reaches it (a trip's
     /// speeds use a fraction of the rows), once, and shared by the table's clones.
-    rows: Arc<[OnceLock<Box<[[f64; 2]]>>]>,
+    rows: Arc<[OnceLock<Row>]>,
     homogeneous: bool,
     /// G(0+) of a plug between walls at rest: the r = 1 column's limit at rest (0 for a
     /// homogeneous law).
     onset: f64,
 }
+
+/// A row of the slot table: (G, tau_0) at each node of r.
+type Row = Box<[[f64; 2]]>;
 
 /// Slot tables built so far (the last [`SLOT_TABLES_KEPT`]), by (n, tau_y/tau*, s_max):
 /// a trip builds a model per stand of the same mud, and each would build the same table.
@@ -313,7 +316,7 @@ impl SlotTable {
         self.rows[j].get_or_init(|| self.build_row(j))
     }
 
-    fn build_row(&self, j: usize) -> Box<[[f64; 2]]> {
+    fn build_row(&self, j: usize) -> Row {
         // The first row is the limit at rest, taken a hundred-millionth of a node in.
         let s = if self.homogeneous {
             1.0
