@@ -6,7 +6,10 @@
 //! string's cross-section changes (shoulders, the bit face) move through it. The bore moves
 //! with the string: uniform cells from the top of the string to the bit.
 
+use super::wall_shear::Friction;
+use crate::mud::gel::GelAgeing;
 use crate::well::geometry::circle_area;
+use std::f64::consts::PI;
 
 /// The string as the mud sees it: its nodes' depths at rest (increasing, node 0 the top)
 /// and each element's outer and inner diameters (element e between nodes e and e + 1).
@@ -188,4 +191,158 @@ pub fn locate(depth: &[f64], z: f64, start: &mut usize) -> Option<(usize, f64)> 
     *start = e;
     let len = depth[e + 1] - depth[e];
     Some((e, if len > 0.0 { (z - depth[e]) / len } else { 0.0 }))
+}
+
+/// What the step reads of a conduit of the annulus (hole kind x pipe OD kind, or the
+/// hole alone): areas, the gel's holding factor and the friction table.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Conduit {
+    pub(super) area: f64,
+    pub(super) inv_area: f64,
+    /// 4/D (D the hydraulic diameter): a gel of strength tau_g holds 4 tau_g/D Pa/m.
+    pub(super) gel_factor: f64,
+    /// pi D_p (0 without pipe): the wetted perimeter of the pipe.
+    pub(super) perimeter: f64,
+    /// Index into the gaps (annulus) or the hole's pipe tables (no pipe).
+    pub(super) table: usize,
+}
+
+/// An annulus face's fixed part: its span, and where its conduits start.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct AnnulusLane {
+    pub(super) span: f64,
+    pub(super) inv_span: f64,
+    /// First of the face's hole kind's conduits in [`Lanes::conduits`] (plus the OD kind).
+    pub(super) conduits: usize,
+    /// The face's conduit without pipe in [`Lanes::hole`].
+    pub(super) hole: usize,
+}
+
+/// A bore face's fixed part.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BoreLane {
+    pub(super) span: f64,
+    pub(super) inv_span: f64,
+    pub(super) inv_area: f64,
+    pub(super) gel_factor: f64,
+}
+
+/// What the step would otherwise recompute at every face and step, though it is fixed:
+/// the annulus faces are fixed in the hole (their casing or open hole, span), the bore's on
+/// the pipe, and the conduits are one per hole kind and pipe OD.
+#[derive(Clone, Debug, Default)]
+pub struct Lanes {
+    pub(super) annulus: Vec<AnnulusLane>,
+    pub(super) conduits: Vec<Conduit>,
+    pub(super) hole: [Conduit; 2],
+    pub(super) bore: Vec<BoreLane>,
+    /// The gel law's ceiling (no ageing: minus infinity, the gel never re-forms).
+    pub(super) gel_ceiling_pa: f64,
+    /// This step's flowing faces and their friction (scratch of `TransientMud::step`).
+    pub(super) flowing: Vec<Flowing>,
+    pub(super) friction: Vec<Friction>,
+}
+
+/// A flowing annulus face between the step's passes.
+#[derive(Clone, Copy, Debug)]
+pub struct Flowing {
+    pub(super) face: usize,
+    /// Index into [`Lanes::conduits`], or usize::MAX less the hole kind (no pipe).
+    pub(super) conduit: usize,
+    pub(super) pipe: f64,
+    pub(super) u: f64,
+    pub(super) drive: f64,
+}
+
+impl Lanes {
+    /// Conduit `index` (of the annulus, or usize::MAX less a hole kind: the hole alone).
+    #[inline]
+    pub(super) fn conduit(&self, index: usize) -> &Conduit {
+        match self.conduits.get(index) {
+            Some(c) => c,
+            None => &self.hole[usize::MAX - index],
+        }
+    }
+
+    /// The lanes of annulus `cells` in `hole` around a string of element ODs `od` (of
+    /// `kinds` distinct values, `od_kind` each element's), the bore's cells, face areas
+    /// and diameters (open end), and the gel law.
+    pub fn new(
+        hole: &HoleLayout,
+        cells: &Cells,
+        od: &[f64],
+        od_kind: &[usize],
+        kinds: usize,
+        bore: Option<(&Cells, &[f64], &[f64])>,
+        gel_ageing: Option<&GelAgeing>,
+    ) -> Self {
+        let hole_d = [hole.casing_inner_diameter_m, hole.hole_diameter_m];
+        let mut od_of_kind = vec![0.0; kinds];
+        for (&k, &od) in od_kind.iter().zip(od) {
+            od_of_kind[k] = od;
+        }
+        let conduits = (0..2)
+            .flat_map(|hk| {
+                od_of_kind
+                    .iter()
+                    .enumerate()
+                    .map(move |(k, &od)| (hk, k, od))
+            })
+            .map(|(hk, k, od)| {
+                let area = circle_area(hole_d[hk]) - circle_area(od);
+                Conduit {
+                    area,
+                    inv_area: 1.0 / area,
+                    gel_factor: 4.0 / (hole_d[hk] - od),
+                    perimeter: PI * od,
+                    table: hk * kinds + k,
+                }
+            })
+            .collect();
+        let hole_conduit = |hk: usize| {
+            let area = circle_area(hole_d[hk]);
+            Conduit {
+                area,
+                inv_area: 1.0 / area,
+                gel_factor: 4.0 / hole_d[hk],
+                perimeter: 0.0,
+                table: hk,
+            }
+        };
+        let annulus = (0..=cells.count)
+            .map(|j| {
+                let hk = usize::from(!hole.cased(j as f64 * cells.dz));
+                let span = cells.face_span(j);
+                AnnulusLane {
+                    span,
+                    inv_span: 1.0 / span,
+                    conduits: hk * kinds,
+                    hole: hk,
+                }
+            })
+            .collect();
+        let bore = bore.map_or(Vec::new(), |(bore_cells, area, diameter)| {
+            (0..=bore_cells.count)
+                .map(|k| {
+                    let span = bore_cells.face_span(k);
+                    BoreLane {
+                        span,
+                        inv_span: 1.0 / span,
+                        inv_area: 1.0 / area[k],
+                        gel_factor: 4.0 / diameter[k],
+                    }
+                })
+                .collect()
+        });
+        let gel_ceiling_pa = gel_ageing.map_or(f64::NEG_INFINITY, |age| age.strength_pa(f64::MAX));
+        Self {
+            annulus,
+            conduits,
+            hole: [hole_conduit(0), hole_conduit(1)],
+            bore,
+            gel_ceiling_pa,
+            flowing: Vec::with_capacity(cells.count),
+            friction: Vec::with_capacity(cells.count),
+        }
+    }
 }

@@ -80,6 +80,7 @@ use crate::mud::gel::GelAgeing;
 use crate::mud::rheology::{FlowModel, Rheology};
 use crate::well::geometry::{circle_area, PipeEnd};
 use grid::{Cells, Shoulder};
+#[cfg(test)]
 use std::f64::consts::PI;
 use wall_shear::{AnnulusFriction, FrictionLaw, PipeTable};
 
@@ -259,8 +260,8 @@ pub struct TransientMud {
     faces: Vec<Face>,
     face_at: Vec<Option<(usize, f64)>>,
     bore: Option<Bore>,
-    /// The step's fixed per-face and per-conduit values ([`step::Lanes`]).
-    lanes: step::Lanes,
+    /// The step's fixed per-face and per-conduit values ([`grid::Lanes`]).
+    lanes: grid::Lanes,
     max_step_s: f64,
     surface_inflow_m3: f64,
     friction_work_j: f64,
@@ -511,7 +512,7 @@ impl TransientMud {
             faces: vec![face; cells.count + 1],
             face_at: vec![None; cells.count + 1],
             bore: None,
-            lanes: step::Lanes::default(),
+            lanes: grid::Lanes::default(),
             max_step_s: 0.0,
             surface_inflow_m3: 0.0,
             friction_work_j: 0.0,
@@ -521,7 +522,18 @@ impl TransientMud {
         if s.end == PipeEnd::Open {
             model.bore = Some(model.build_bore(string, face)?);
         }
-        model.lanes = step::Lanes::new(&model);
+        model.lanes = grid::Lanes::new(
+            &model.hole,
+            &model.cells,
+            &model.od,
+            &model.od_kind,
+            model.od_kinds,
+            model
+                .bore
+                .as_ref()
+                .map(|b| (&b.cells, &b.area[..], &b.diameter[..])),
+            model.settings.gel_ageing.as_ref(),
+        );
         model.max_step_s = model.stable_step(string);
         Ok(model)
     }
