@@ -2,6 +2,7 @@
 //! faces' flows follow the pressures, the cells' pressures the flows, and the forces on the
 //! nodes are gathered.
 
+use super::grid::Flowing;
 use super::*;
 
 /// The new flow w (beyond the wall's drag) of a face from the old `w`, the net driving
@@ -75,83 +76,103 @@ impl TransientMud {
         }
     }
 
+    /// The annulus faces' flows, in three passes over the faces, each short enough that
+    /// the processor overlaps many faces' divisions and roots (one long pass waits for
+    /// each face's chain of them in turn): the drive and the gel of every face; the
+    /// friction of the flowing faces; their new flows.
     fn annulus_faces(&mut self, dt: f64, v: &[f64]) -> Result<(), TransientError> {
         self.locate_faces();
         let rho = self.settings.density_kg_m3;
         let g = self.settings.gravity_m_s2 * self.settings.cos_inclination;
-        let two_k = 2.0 * self.k_mud;
+        // rho (1 + (p_up + p_dn)/2K) g = rho g + (p_up + p_dn) rho g/2K.
+        let rho_g = rho * g;
+        let rho_g_2k = rho_g / (2.0 * self.k_mud);
         let a = dt / rho;
-        for j in 0..self.cells.count {
-            let z = j as f64 * self.cells.dz;
-            let at = self.face_at[j];
-            let hk = usize::from(!self.hole.cased(z));
-            let dh = self.hole.diameter_m(z);
-            let (area, hydraulic, pipe) = match at {
+        let ageing = self.settings.gel_ageing.as_ref();
+        // The scratch taken out of the lanes for the step, and put back.
+        let mut flowing = std::mem::take(&mut self.lanes.flowing);
+        let mut friction = std::mem::take(&mut self.lanes.friction);
+        let lanes = &self.lanes;
+        let ceiling = lanes.gel_ceiling_pa;
+        let (od_kind, p, face_at) = (&self.od_kind, &self.p, &self.face_at);
+        let n = self.cells.count;
+        flowing.clear();
+        // Faces 0..n: the surface to the last cell's top (face n, the hole bottom, is closed).
+        for (j, (face, lane)) in self.faces[..n].iter_mut().zip(&lanes.annulus).enumerate() {
+            let (conduit, pipe) = match face_at[j] {
                 Some((e, w)) => (
-                    circle_area(dh) - circle_area(self.od[e]),
-                    dh - self.od[e],
+                    lane.conduits + od_kind[e],
                     -(v[e] * (1.0 - w) + v[e + 1] * w),
                 ),
-                None => (circle_area(dh), dh, 0.0),
+                None => (usize::MAX - lane.hole, 0.0),
             };
-            let p_up = if j == 0 { 0.0 } else { self.p[j - 1] };
-            let p_dn = self.p[j];
-            let span = self.cells.face_span(j);
-            let drive = (p_up - p_dn) / span + rho * (1.0 + (p_up + p_dn) / two_k) * g;
-            let face = &mut self.faces[j];
-            let u = face.q / area;
-            let at_rest = |u: f64| u.abs() < GEL_REST_SPEED_M_S && pipe.abs() < GEL_REST_SPEED_M_S;
+            let c = lanes.conduit(conduit);
+            let p_up = if j == 0 { 0.0 } else { p[j - 1] };
+            let p_dn = p[j];
+            let drive = (p_up - p_dn) * lane.inv_span + rho_g + (p_up + p_dn) * rho_g_2k;
             if face.gel_pa > 0.0 {
-                if drive.abs() <= 4.0 * face.gel_pa / hydraulic {
+                if drive.abs() <= face.gel_pa * c.gel_factor {
                     face.q = 0.0;
                     // The gel sheared at the moving pipe's wall.
-                    face.load = match at {
-                        Some((e, _)) if pipe != 0.0 => {
-                            -face.gel_pa * pipe.signum() * PI * self.od[e] * span
-                        }
-                        _ => 0.0,
+                    face.load = if pipe != 0.0 {
+                        -face.gel_pa * pipe.signum() * c.perimeter * lane.span
+                    } else {
+                        0.0
                     };
-                    if at_rest(0.0) {
-                        face.rest_s += dt;
-                        if let Some(age) = &self.settings.gel_ageing {
-                            face.gel_pa = face.gel_pa.max(age.strength_pa(face.rest_s));
-                        }
+                    if pipe.abs() < GEL_REST_SPEED_M_S {
+                        rest(face, dt, ageing, ceiling);
                     }
                     continue;
                 }
                 face.gel_pa = 0.0;
             }
-            let (friction, drag) = match at {
-                Some((e, _)) => (
-                    self.law.annulus_friction(
-                        &self.gaps[hk * self.od_kinds + self.od_kind[e]],
-                        pipe,
-                        u,
-                    ),
-                    0.5 * pipe,
-                ),
-                None => (self.hole_pipe[hk].friction(u), 0.0),
+            flowing.push(Flowing {
+                face: j,
+                conduit,
+                pipe,
+                u: face.q * c.inv_area,
+                drive,
+            });
+        }
+        let (law, gaps, hole_pipe) = (&self.law, &self.gaps, &self.hole_pipe);
+        friction.clear();
+        for f in flowing.iter() {
+            let value = if f.conduit < lanes.conduits.len() {
+                law.annulus_friction(&gaps[lanes.conduits[f.conduit].table], f.pipe, f.u)
+            } else {
+                hole_pipe[usize::MAX - f.conduit].friction(f.u)
             };
-            let f = friction.ok_or(TransientError::TooFast {
-                depth_m: z,
-                max_m_s: self.law.max_speed_m_s(),
-            })?;
-            let u_new = drag + friction_update(u - drag, drive, &f, a);
-            face.q = u_new * area;
-            face.load = match at {
-                Some((e, _)) => f.pipe_stress_pa * PI * self.od[e] * span,
-                None => 0.0,
+            let Some(value) = value else {
+                return Err(TransientError::TooFast {
+                    depth_m: f.face as f64 * self.cells.dz,
+                    max_m_s: law.max_speed_m_s(),
+                });
             };
-            self.friction_work_j += dt * area * span * f.gradient_pa_m * 0.5 * (u + u_new);
-            if at_rest(u_new) {
-                face.rest_s += dt;
-                if let Some(age) = &self.settings.gel_ageing {
-                    face.gel_pa = face.gel_pa.max(age.strength_pa(face.rest_s));
-                }
+            friction.push(value);
+        }
+        let mut work = 0.0;
+        for (f, fr) in flowing.iter().zip(friction.iter()) {
+            let c = lanes.conduit(f.conduit);
+            let lane = &lanes.annulus[f.face];
+            let face = &mut self.faces[f.face];
+            let drag = if f.conduit < lanes.conduits.len() {
+                0.5 * f.pipe
+            } else {
+                0.0
+            };
+            let u_new = drag + friction_update(f.u - drag, f.drive, fr, a);
+            face.q = u_new * c.area;
+            face.load = fr.pipe_stress_pa * c.perimeter * lane.span;
+            work += c.area * lane.span * fr.gradient_pa_m * 0.5 * (f.u + u_new);
+            if u_new.abs() < GEL_REST_SPEED_M_S && f.pipe.abs() < GEL_REST_SPEED_M_S {
+                rest(face, dt, ageing, ceiling);
             } else {
                 face.rest_s = 0.0;
             }
         }
+        self.friction_work_j += dt * work;
+        self.lanes.flowing = flowing;
+        self.lanes.friction = friction;
         Ok(())
     }
 
@@ -166,53 +187,54 @@ impl TransientMud {
         };
         let rho = self.settings.density_kg_m3;
         let g = self.settings.gravity_m_s2 * self.settings.cos_inclination;
-        let two_k = 2.0 * self.k_mud;
+        let rho_2k = rho / (2.0 * self.k_mud);
         let a = dt / rho;
+        let inv_dt = 1.0 / dt;
         let n = b.cells.count;
         let p_bit = self.p[bit.0] * (1.0 - bit.2) + self.p[bit.1] * bit.2;
-        for k in 0..=n {
-            if k == 0 && !b.open_top {
-                continue;
-            }
+        let ageing = self.settings.gel_ageing.as_ref();
+        let ceiling = self.lanes.gel_ceiling_pa;
+        let old = &self.velocity;
+        let mut work = 0.0;
+        let first = usize::from(!b.open_top);
+        for k in first..=n {
+            let lane = &self.lanes.bore[k];
             let (e, w) = b.at[k];
-            let pipe = |v: &[f64]| -(v[e] * (1.0 - w) + v[e + 1] * w);
-            let acceleration = (pipe(v) - pipe(&self.velocity)) / dt;
+            let pipe_now = -(v[e] * (1.0 - w) + v[e + 1] * w);
+            let acceleration = (pipe_now - -(old[e] * (1.0 - w) + old[e + 1] * w)) * inv_dt;
             let p_up = if k == 0 { 0.0 } else { b.p[k - 1] };
             let p_dn = if k == n { p_bit } else { b.p[k] };
-            let span = b.cells.face_span(k);
-            let rho_f = rho * (1.0 + (p_up + p_dn) / two_k);
-            let drive = (p_up - p_dn) / span + rho_f * (g - acceleration);
-            let area = b.area[k];
+            let rho_f = rho + (p_up + p_dn) * rho_2k;
+            let drive = (p_up - p_dn) * lane.inv_span + rho_f * (g - acceleration);
             let face = &mut b.faces[k];
-            let u = face.q / area;
             if face.gel_pa > 0.0 {
-                if drive.abs() <= 4.0 * face.gel_pa / b.diameter[k] {
+                if drive.abs() <= face.gel_pa * lane.gel_factor {
                     face.q = 0.0;
                     face.load = 0.0;
                     continue;
                 }
                 face.gel_pa = 0.0;
             }
-            let f = b.pipes[b.table[k]]
-                .friction(u)
-                .ok_or(TransientError::TooFast {
+            let u = face.q * lane.inv_area;
+            let Some(f) = b.pipes[b.table[k]].friction(u) else {
+                return Err(TransientError::TooFast {
                     depth_m: self.depth[e],
                     max_m_s: self.law.max_speed_m_s(),
-                })?;
+                });
+            };
             let u_new = friction_update(u, drive, &f, a);
+            let area = b.area[k];
             face.q = u_new * area;
             let gradient = f.gradient_pa_m + f.slope_pa_s_m2 * (u_new - u);
-            face.load = gradient * area * span;
-            self.friction_work_j += dt * area * span * gradient * 0.5 * (u + u_new);
-            if u_new.abs() < GEL_REST_SPEED_M_S && pipe(v).abs() < GEL_REST_SPEED_M_S {
-                face.rest_s += dt;
-                if let Some(age) = &self.settings.gel_ageing {
-                    face.gel_pa = face.gel_pa.max(age.strength_pa(face.rest_s));
-                }
+            face.load = gradient * area * lane.span;
+            work += area * lane.span * gradient * 0.5 * (u + u_new);
+            if u_new.abs() < GEL_REST_SPEED_M_S && pipe_now.abs() < GEL_REST_SPEED_M_S {
+                rest(face, dt, ageing, ceiling);
             } else {
                 face.rest_s = 0.0;
             }
         }
+        self.friction_work_j += dt * work;
         Ok(())
     }
 
@@ -225,12 +247,13 @@ impl TransientMud {
         let n = self.cells.count;
         let dz = self.cells.dz;
         self.surface_inflow_m3 += dt * self.faces[0].q;
-        for i in 0..n {
-            self.m[i] += dt * (self.faces[i].q - self.faces[i + 1].q);
+        for (m, q) in self.m.iter_mut().zip(self.faces.windows(2)) {
+            *m += dt * (q[0].q - q[1].q);
         }
         // Each shoulder's sweep is shared by the two cells whose centres bracket it, in
         // proportion to its position (as a pressure is read there): the source moves
         // smoothly from cell to cell instead of jumping as the shoulder crosses a face.
+        // Only these cells' volumes change: they are checked here.
         for sh in &self.outer {
             let z = self.depth[sh.node];
             // A shoulder at or above the surface (the string's top) sweeps no mud.
@@ -239,6 +262,14 @@ impl TransientMud {
                 let swept = dt * sh.closed_change_m2 * v[sh.node];
                 self.vol[i] -= swept * (1.0 - w);
                 self.vol[k] -= swept * w;
+                for c in [i, k] {
+                    if self.vol[c].is_nan() || self.vol[c] <= 0.0 {
+                        return Err(TransientError::CellClosed {
+                            depth_m: (c as f64 + 0.5) * dz,
+                            volume_m3: self.vol[c],
+                        });
+                    }
+                }
             }
         }
         if let Some(b) = self.bore.as_mut() {
@@ -253,23 +284,27 @@ impl TransientMud {
             self.m[bit.1] += out * bit.2;
         }
         let limit = self.settings.min_pressure_pa;
-        for i in 0..n {
-            if self.vol[i].is_nan() || self.vol[i] <= 0.0 {
-                return Err(TransientError::CellClosed {
-                    depth_m: (i as f64 + 0.5) * dz,
-                    volume_m3: self.vol[i],
-                });
-            }
-            let p = self.p_static[i]
-                + self.k_eff[i] * (self.m[i] * self.inv_rest[i] / self.vol[i] - 1.0);
-            if p.is_nan() || p < limit {
-                return Err(TransientError::Cavitation {
-                    depth_m: (i as f64 + 0.5) * dz,
-                    pressure_pa: p,
-                    limit_pa: limit,
-                });
-            }
-            self.p[i] = p;
+        // The equation of state over every cell (a loop the compiler vectorises), then
+        // the vapour limit.
+        let cells = self.p[..n]
+            .iter_mut()
+            .zip(&self.p_static[..n])
+            .zip(&self.k_eff[..n])
+            .zip(
+                self.m[..n]
+                    .iter()
+                    .zip(&self.inv_rest[..n])
+                    .zip(&self.vol[..n]),
+            );
+        for (((p, &p_static), &k_eff), ((&m, &inv_rest), &vol)) in cells {
+            *p = p_static + k_eff * (m * inv_rest / vol - 1.0);
+        }
+        if let Some(i) = self.p[..n].iter().position(|&p| p.is_nan() || p < limit) {
+            return Err(TransientError::Cavitation {
+                depth_m: (i as f64 + 0.5) * dz,
+                pressure_pa: self.p[i],
+                limit_pa: limit,
+            });
         }
         if let Some(b) = &self.bore {
             if let Some(k) = b.p.iter().position(|&p| p.is_nan() || p < limit) {
@@ -317,5 +352,71 @@ impl TransientMud {
             force_up[e] -= face.load * (1.0 - w);
             force_up[e + 1] -= face.load * w;
         }
+    }
+}
+
+/// A face at rest for one more step: its time at rest grows and its gel re-forms by the
+/// gel law, evaluated only while the gel is below the law's ceiling (the strength after
+/// any time at rest, which the law never passes).
+#[inline]
+fn rest(face: &mut Face, dt: f64, ageing: Option<&GelAgeing>, ceiling_pa: f64) {
+    face.rest_s += dt;
+    if face.gel_pa < ceiling_pa {
+        if let Some(age) = ageing {
+            face.gel_pa = face.gel_pa.max(age.strength_pa(face.rest_s));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mud::gel::GelAgeing;
+    use crate::mud::rheology::Rheology;
+
+    /// The step's fixed values of 5 in pipe (OD 0.127 m) in a hole cased (ID 0.2205 m) to
+    /// 100 m and drilled 0.2159 m below, by hand: casing annulus area pi/4 (0.2205^2 -
+    /// 0.127^2) = 0.785398 0.0324913 = 0.0255186 m2, gel factor 4/(0.2205 - 0.127) = 42.7807
+    /// 1/m; open hole
+    /// pi/4 (0.2159^2 - 0.127^2) = 0.785398 0.0304838 = 0.0239419 m2, 4/0.0889 = 44.9944
+    /// 1/m; the pipe's
+    /// perimeter pi 0.127 = 0.398982 m; the log gel law's ceiling its last reading, 9 Pa.
+    #[test]
+    fn lanes_hold_the_conduits_by_hand() {
+        let n = 20;
+        let string = StringLayout {
+            node_depth_m: (0..=n).map(|i| 10.0 * i as f64).collect(),
+            element_od_m: vec![0.127; n],
+            element_id_m: vec![0.1086; n],
+            youngs_modulus_pa: 2.07e11,
+        };
+        let hole = HoleLayout {
+            casing_inner_diameter_m: 0.2205,
+            casing_shoe_depth_m: 100.0,
+            hole_diameter_m: 0.2159,
+            hole_depth_m: 300.0,
+        };
+        let rheology = Rheology::Bingham {
+            plastic_viscosity_pa_s: 0.016,
+            yield_point_pa: 7.2,
+        };
+        let mut s = TransientSettings::typical(rheology, 1260.0, PipeEnd::Closed);
+        s.gel_ageing = Some(GelAgeing::log(3.0, 9.0, None).unwrap());
+        let model = TransientMud::new(&string, &hole, &s).unwrap();
+        let lanes = &model.lanes;
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-5;
+        let cased = &lanes.conduits[lanes.annulus[5].conduits];
+        let open = &lanes.conduits[lanes.annulus[20].conduits];
+        assert!(close(cased.area, 0.0255186), "{}", cased.area);
+        assert!(close(cased.gel_factor, 42.7807), "{}", cased.gel_factor);
+        assert!(close(open.area, 0.0239419), "{}", open.area);
+        assert!(close(open.gel_factor, 44.9944), "{}", open.gel_factor);
+        assert!(close(open.perimeter, 0.398982), "{}", open.perimeter);
+        assert!(close(cased.area * cased.inv_area, 1.0));
+        // Faces 0..10 in the casing, 10.. in the open hole (10 m cells, the shoe at 100 m).
+        assert_eq!(lanes.annulus[9].hole, 0);
+        assert_eq!(lanes.annulus[10].hole, 1);
+        assert!(close(lanes.annulus[0].span, 5.0) && close(lanes.annulus[1].span, 10.0));
+        assert_eq!(lanes.gel_ceiling_pa, 9.0);
     }
 }
