@@ -60,6 +60,9 @@ fn run_writes_the_annulus_pressure_on_every_output_row() {
             "--set",
             "mud.transient=true",
             "--set",
+            // 421 cells of 4500/421 m (ceil(4500/10.69)).
+            "mud.cell_length=10.69 m",
+            "--set",
             "mud.sound_speed=1e7 m/s",
             "--set",
             "hoist.start=5 s",
@@ -170,6 +173,9 @@ fn trip_tank_change_of_a_stand_is_the_steel_pulled() {
             "trip.to=544 m",
             "--set",
             "mud.transient=true",
+            "--set",
+            // 57 cells of 600/57 m (ceil(600/10.53)).
+            "mud.cell_length=10.53 m",
             "--format",
             "both",
             "--out",

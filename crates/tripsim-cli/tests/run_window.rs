@@ -31,6 +31,9 @@ fn run_reports_the_window_over_the_open_hole() {
                 "solver.duration=\"10 s\"",
                 "--set",
                 &format!("model.kind=\"{kind}\""),
+                // The steady tables (the transient verdict: tests/annulus_pressure.rs).
+                "--set",
+                "mud.transient=false",
                 "--out",
                 kind,
             ],

@@ -76,6 +76,16 @@ fn kpa(x: f64) -> f64 {
     x / 1e3
 }
 
+/// The trip has `stands` stands and none leaves the window.
+fn every_stand_inside(r: &TripRun, stands: usize) {
+    assert_eq!(r.stands.len(), stands);
+    assert!(
+        r.summary.violations.is_empty(),
+        "{:?}",
+        r.summary.violations
+    );
+}
+
 /// The trip's least margin to pore + margin over the open hole, printed for the log.
 fn least_pore_margin(r: &TripRun) -> tripsim::study::trip::run::WorstMargin {
     let w = r.summary.min_pore_margin.unwrap();
@@ -96,12 +106,7 @@ fn least_pore_margin(r: &TripRun) -> tripsim::study::trip::run::WorstMargin {
 #[test]
 fn trip_out_example_passes_with_its_least_margin_at_the_shoe() {
     let r = trip(TRIP_OUT, &[STEADY]);
-    assert_eq!(r.stands.len(), 155);
-    assert!(
-        r.summary.violations.is_empty(),
-        "{:?}",
-        r.summary.violations
-    );
+    every_stand_inside(&r, 155);
     let w = least_pore_margin(&r);
     assert_eq!(w.depth_m, 3000.0);
     assert_eq!(w.stand, 56);
@@ -332,4 +337,43 @@ fn plan_example_first_stands_with_the_transient_mud() {
         "{}",
         plan.time_saved_s
     );
+}
+
+/// The trip out as `tripsim trip examples/trip-out-4500m.toml` runs it: the whole 155
+/// stands with the transient mud (the default), every open-hole cell checked at every
+/// step. No stand leaves the window; the least margin to pore + margin is in the first
+/// open-hole cell (centre 3005 m MD, 5 m below the 3000 m shoe) in stand 56, as on the
+/// steady tables, but 984.9 kPa instead of 61.4: the waves' swab at the shoe is about
+/// half the rigid column's. By hand at 3005 m (as the steady test): overbalance
+/// 73.7184 x 9.80665 x 3005 cos 5 deg = 2 164 133 Pa, less three to four unfilled stands'
+/// level (385.6-514.2 kPa) and at most the stand's swab at the bit (its largest, below):
+/// the margin lies between overbalance - 4 levels - bit swab and overbalance - 3 levels.
+/// Takes about 2-3 minutes in the test profile.
+#[test]
+fn trip_out_example_with_the_transient_mud_passes() {
+    let r = trip(TRIP_OUT, &[]);
+    every_stand_inside(&r, 155);
+    let w = least_pore_margin(&r);
+    assert!((w.depth_m - 3005.0).abs() < 1e-9, "{}", w.depth_m);
+    assert_eq!(w.stand, 56);
+    assert!((kpa(w.value_pa) - 984.9).abs() < 1.0, "{}", w.value_pa);
+    let st = &r.stands[55];
+    let level_pa = 128_538.0;
+    let over = overbalance_pa(3005.0);
+    eprintln!(
+        "stand 56: overbalance {:.1} kPa, bit swab {:.1} kPa",
+        kpa(over),
+        kpa(st.max_swab_pa)
+    );
+    assert!(w.value_pa <= over - 3.0 * level_pa, "{}", w.value_pa);
+    assert!(
+        w.value_pa >= over - 4.0 * level_pa - st.max_swab_pa,
+        "{}",
+        w.value_pa
+    );
+    let peak = r.summary.peak_hook_load;
+    assert_eq!(peak.stand, 1);
+    assert!((peak.value / 1e3 - 1753.8).abs() < 0.5, "{}", peak.value);
+    assert_eq!(r.summary.max_swab.stand, 1);
+    assert!((kpa(r.summary.max_swab.value) - 1540.9).abs() < 1.0);
 }

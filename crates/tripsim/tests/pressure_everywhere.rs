@@ -180,6 +180,8 @@ fracture = "15 ppg"
     let sets: Vec<String> = [
         "model.kind=\"distributed\"",
         "mud.transient=true",
+        // 421 cells of 4500/421 m (ceil(4500/10.69)), the hand arithmetic's cells.
+        "mud.cell_length=\"10.69 m\"",
         "mud.sound_speed=\"1e7 m/s\"",
         "hoist.start=\"5 s\"",
         "solver.duration=\"1 s\"",
@@ -215,6 +217,8 @@ fn shoe_and_bottom_pressure_at_rest_are_the_static_column() {
     let s = paper_with(&[
         "model.kind=\"distributed\"",
         "mud.transient=true",
+        // 421 cells of 4500/421 m (ceil(4500/10.69)), the hand arithmetic's cells.
+        "mud.cell_length=\"10.69 m\"",
         "mud.sound_speed=\"1e7 m/s\"",
         "hoist.start=\"5 s\"",
         "solver.duration=\"1 s\"",

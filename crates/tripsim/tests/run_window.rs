@@ -54,6 +54,9 @@ fn bit_in_casing_is_critical_at_the_shoe_by_the_largest_swab() {
                 "well.bit_depth=\"2900 m\"",
                 "solver.duration=\"10 s\"",
                 &format!("model.kind=\"{kind}\""),
+                // The steady tables: the pressure change at the bit shared over the open
+                // hole; the transient mud's verdict from every cell is pressure_everywhere.rs.
+                "mud.transient=false",
             ],
         );
         let m = summary_of(&s);
@@ -117,6 +120,9 @@ fracture = "15.5 ppg"
                 "well.bit_depth=\"2900 m\"",
                 "solver.duration=\"10 s\"",
                 &format!("model.kind=\"{kind}\""),
+                // The steady tables: the pressure change at the bit shared over the open
+                // hole; the transient mud's verdict from every cell is pressure_everywhere.rs.
+                "mud.transient=false",
             ],
         );
         assert!(s.well.pore_pressure_emw_kg_m3.is_none());
@@ -219,6 +225,9 @@ fn default_case_margin_is_the_least_over_every_instant_and_depth() {
             &[
                 "solver.duration=\"10 s\"",
                 &format!("model.kind=\"{kind}\""),
+                // The steady tables: the pressure change at the bit shared over the open
+                // hole; the transient mud's verdict from every cell is pressure_everywhere.rs.
+                "mud.transient=false",
             ],
         );
         let m = summary_of(&s);

@@ -68,6 +68,8 @@ fn a_straight_survey_runs_as_the_inclination_model() {
     let k = straight.friction.kinetic_coefficient;
     straight.friction.cased_coefficient = k;
     straight.friction.open_hole_coefficient = k;
+    // The mud tables in both (the transient mud takes no survey).
+    straight.mud.transient = false;
     let inc = straight.well.inclination_rad.to_degrees();
     let mut surveyed = straight.clone();
     surveyed.well.inclination_rad = 0.0;

@@ -287,6 +287,72 @@ fn stand_chart(run: &TripRun, z: &Zoom) -> Result<Plot<'static>> {
     if let Some(a) = start {
         bands.push((a, tr.t_s[last] - t0));
     }
+    // One pressure series on its own panel, in the chosen unit.
+    let pressure_panel = |what: &str, values: &[f64], name: &str, colour| Panel {
+        y_label: format!("{what} [{pu}]"),
+        series: vec![series(of(p, values), name, colour, Style::Line)],
+        depth_down: false,
+    };
+    let mut panels = vec![
+        Panel {
+            y_label: f.label("hook load"),
+            series: vec![
+                series(
+                    of(f, &tr.weight_indicator_n),
+                    "weight indicator (dead line x n)",
+                    ORANGE,
+                    Style::Line,
+                ),
+                series(
+                    of(f, &tr.hook_load_n),
+                    "hook load (true)",
+                    BLUE,
+                    Style::Line,
+                ),
+                series(peak, "peak hook load (every solver step)", RED, Style::Dots),
+            ],
+            depth_down: false,
+        },
+        Panel {
+            y_label: Kind::Speed.label("speed, up positive"),
+            series: vec![
+                series(
+                    of(Kind::Speed, &tr.top_speed_m_s),
+                    "block (top of the string)",
+                    GREEN,
+                    Style::Line,
+                ),
+                series(
+                    of(Kind::Speed, &tr.bit_speed_m_s),
+                    "bit",
+                    PURPLE,
+                    Style::Line,
+                ),
+            ],
+            depth_down: false,
+        },
+        pressure_panel(
+            "pressure change at the bit",
+            &tr.pressure_change_pa,
+            "swab (-) / surge (+) at the bit",
+            RED,
+        ),
+        pressure_panel(
+            "pressure at the bit",
+            &tr.bottom_hole_pressure_pa,
+            "bottom-hole pressure",
+            BLUE,
+        ),
+    ];
+    // The transient mud's annulus pressure at the casing shoe (absent without it).
+    if tr.shoe_pressure_pa.iter().any(|v| v.is_finite()) {
+        panels.push(pressure_panel(
+            "pressure at the shoe",
+            &tr.shoe_pressure_pa,
+            "annulus pressure at the casing shoe",
+            GREEN,
+        ));
+    }
     Ok(Plot {
         stem: z.stem(),
         title: format!(
@@ -297,65 +363,7 @@ fn stand_chart(run: &TripRun, z: &Zoom) -> Result<Plot<'static>> {
             Kind::Length.show(r.bit_end_m)
         ),
         x_label: "time from the stand's take-up [s]".to_string(),
-        panels: vec![
-            Panel {
-                y_label: f.label("hook load"),
-                series: vec![
-                    series(
-                        of(f, &tr.weight_indicator_n),
-                        "weight indicator (dead line x n)",
-                        ORANGE,
-                        Style::Line,
-                    ),
-                    series(
-                        of(f, &tr.hook_load_n),
-                        "hook load (true)",
-                        BLUE,
-                        Style::Line,
-                    ),
-                    series(peak, "peak hook load (every solver step)", RED, Style::Dots),
-                ],
-                depth_down: false,
-            },
-            Panel {
-                y_label: Kind::Speed.label("speed, up positive"),
-                series: vec![
-                    series(
-                        of(Kind::Speed, &tr.top_speed_m_s),
-                        "block (top of the string)",
-                        GREEN,
-                        Style::Line,
-                    ),
-                    series(
-                        of(Kind::Speed, &tr.bit_speed_m_s),
-                        "bit",
-                        PURPLE,
-                        Style::Line,
-                    ),
-                ],
-                depth_down: false,
-            },
-            Panel {
-                y_label: format!("pressure change at the bit [{pu}]"),
-                series: vec![series(
-                    of(p, &tr.pressure_change_pa),
-                    "swab (-) / surge (+) at the bit",
-                    RED,
-                    Style::Line,
-                )],
-                depth_down: false,
-            },
-            Panel {
-                y_label: format!("pressure at the bit [{pu}]"),
-                series: vec![series(
-                    of(p, &tr.bottom_hole_pressure_pa),
-                    "bottom-hole pressure",
-                    BLUE,
-                    Style::Line,
-                )],
-                depth_down: false,
-            },
-        ],
+        panels,
         bands,
         band_label: "in the slips",
         clock_hours: false,
