@@ -372,3 +372,14 @@ fn the_trip_out_follows_the_static_pick_up() {
         assert!(rel(got, want) < 1e-2, "{got} {want}");
     }
 }
+
+/// The transient mud takes one straight hole: along a survey its default is off (the
+/// string runs with the mud tables), where the straight-hole example has it on; given as
+/// true along a survey, the run is refused by the key (`tests/torque_drag.rs`).
+#[test]
+fn the_transient_mud_is_off_by_default_along_a_survey() {
+    assert!(!build_hold().mud.transient);
+    let straight = Scenario::from_toml_str(include_str!("../../../examples/trip-out-4500m.toml"))
+        .expect("valid scenario");
+    assert!(straight.mud.transient);
+}
