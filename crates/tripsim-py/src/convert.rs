@@ -83,3 +83,49 @@ pub(crate) fn trace_frame<'py>(
         .set_item("units", units.bind(py).copy()?)?;
     Ok(df)
 }
+
+/// A table of the library's columns (stands.csv, sweep.csv) as a pandas DataFrame: text
+/// columns as strings, the `integer` column (`"stand"`, `"case"`) as integers, the rest as
+/// floats (an absent value NaN), the units in `df.attrs["units"]`. Needs pandas.
+pub(crate) fn table_frame<'py>(
+    py: Python<'py>,
+    table: &[tripsim::study::sweep::Column],
+    integer: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    use numpy::IntoPyArray;
+    use tripsim::study::sweep::Cell;
+    let columns = PyDict::new(py);
+    let units = PyDict::new(py);
+    for column in table {
+        let numbers = || -> Vec<f64> {
+            column
+                .cells
+                .iter()
+                .map(|c| match c {
+                    Cell::Number(v) => *v,
+                    Cell::Text(_) => f64::NAN,
+                })
+                .collect()
+        };
+        if column.name == integer {
+            let k: Vec<i64> = numbers().into_iter().map(|v| v as i64).collect();
+            columns.set_item(&column.name, k.into_pyarray(py))?;
+        } else if matches!(column.cells.first(), Some(Cell::Text(_))) {
+            let texts: Vec<String> = column
+                .cells
+                .iter()
+                .map(|c| match c {
+                    Cell::Text(t) => t.clone(),
+                    Cell::Number(v) => v.to_string(),
+                })
+                .collect();
+            columns.set_item(&column.name, texts)?;
+        } else {
+            columns.set_item(&column.name, numbers().into_pyarray(py))?;
+        }
+        units.set_item(&column.name, &column.unit)?;
+    }
+    let frame = py.import("pandas")?.call_method1("DataFrame", (columns,))?;
+    frame.getattr("attrs")?.set_item("units", units)?;
+    Ok(frame)
+}

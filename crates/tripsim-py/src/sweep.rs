@@ -4,7 +4,6 @@
 
 use crate::errors::{bounded, lib_err, ScenarioError};
 use crate::scenario::PyScenario;
-use numpy::IntoPyArray;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -177,7 +176,8 @@ pub(crate) fn sweep<'py>(
     command
         .check_keys(&plan, base.trip.is_some())
         .map_err(lib_err)?;
-    let pandas = py.import("pandas")?;
+    // pandas before any case runs: a missing pandas fails at once, not after the sweep.
+    py.import("pandas")?;
     let cases = plan.cases().map_err(lib_err)?;
     let threads = threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
@@ -227,40 +227,7 @@ pub(crate) fn sweep<'py>(
     bounded(&work, allow_long)?;
     let results = run_cases(py, command, &text, &fixed, &cases, threads)?;
 
-    let columns = PyDict::new(py);
-    let units = PyDict::new(py);
-    for column in tripsim::study::sweep::table(&results) {
-        let numbers = || -> Vec<f64> {
-            column
-                .cells
-                .iter()
-                .map(|c| match c {
-                    Cell::Number(v) => *v,
-                    Cell::Text(_) => f64::NAN,
-                })
-                .collect()
-        };
-        if column.name == "case" {
-            let k: Vec<i64> = numbers().into_iter().map(|v| v as i64).collect();
-            columns.set_item(&column.name, k.into_pyarray(py))?;
-        } else if matches!(column.cells.first(), Some(Cell::Text(_))) {
-            let texts: Vec<String> = column
-                .cells
-                .iter()
-                .map(|c| match c {
-                    Cell::Text(t) => t.clone(),
-                    Cell::Number(v) => v.to_string(),
-                })
-                .collect();
-            columns.set_item(&column.name, texts)?;
-        } else {
-            columns.set_item(&column.name, numbers().into_pyarray(py))?;
-        }
-        units.set_item(&column.name, &column.unit)?;
-    }
-    let frame = pandas.call_method1("DataFrame", (columns,))?;
-    frame.getattr("attrs")?.set_item("units", units)?;
-    Ok(frame)
+    crate::convert::table_frame(py, &tripsim::study::sweep::table(&results), "case")
 }
 
 /// The cases on `threads` threads of their own, each taking the next case, while this

@@ -11,7 +11,6 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
-use tripsim::study::sweep::Cell;
 use tripsim::study::trip::table::{self, TraceValues};
 
 /// How often the waiting thread looks at the trip's progress and at Ctrl-C.
@@ -78,44 +77,13 @@ pub(crate) fn trip(
         let _ = value.setattr("reason", "missing: tripsim.trip needs the [trip] table");
         return Err(err);
     }
-    let pandas = py.import("pandas")?;
+    // pandas before the trip runs: a missing pandas fails at once, not after the trip.
+    py.import("pandas")?;
     let work = tripsim::study::trip::workload(&s).map_err(lib_err)?;
     bounded(&work.as_workload(), allow_long)?;
     let run = run_interruptibly(py, &s, progress.as_ref())?;
 
-    let stands = PyDict::new(py);
-    let stand_units = PyDict::new(py);
-    for column in table::stand_columns(&run) {
-        let numbers = || {
-            column
-                .cells
-                .iter()
-                .map(|c| match c {
-                    Cell::Number(v) => *v,
-                    Cell::Text(_) => f64::NAN,
-                })
-                .collect::<Vec<f64>>()
-        };
-        if column.name == "stand" {
-            let k: Vec<i64> = numbers().into_iter().map(|v| v as i64).collect();
-            stands.set_item(&column.name, k.into_pyarray(py))?;
-        } else if matches!(column.cells.first(), Some(Cell::Text(_))) {
-            let texts: Vec<String> = column
-                .cells
-                .iter()
-                .map(|c| match c {
-                    Cell::Text(t) => t.clone(),
-                    Cell::Number(v) => v.to_string(),
-                })
-                .collect();
-            stands.set_item(&column.name, texts)?;
-        } else {
-            stands.set_item(&column.name, numbers().into_pyarray(py))?;
-        }
-        stand_units.set_item(&column.name, &column.unit)?;
-    }
-    let frame = pandas.call_method1("DataFrame", (stands,))?;
-    frame.getattr("attrs")?.set_item("units", stand_units)?;
+    let frame = crate::convert::table_frame(py, &table::stand_columns(&run), "stand")?;
 
     let trace = PyDict::new(py);
     let units = PyDict::new(py);

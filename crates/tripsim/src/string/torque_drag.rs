@@ -83,6 +83,37 @@ pub struct StringPart {
     pub outer_diameter_m: f64,
 }
 
+impl StringPart {
+    /// The string with the bit at `bit_depth_m` in mud of `mud_density_kg_m3`: drill pipe
+    /// from the surface down to the BHA, then the BHA sections, each with its buoyed weight
+    /// per length.
+    pub fn of_string(
+        string: &crate::well::geometry::DrillString,
+        mud_density_kg_m3: f64,
+        bit_depth_m: f64,
+    ) -> Vec<StringPart> {
+        let g_bf = crate::GRAVITY_M_S2
+            * crate::well::geometry::buoyancy_factor(mud_density_kg_m3, string.steel_density_kg_m3);
+        let mut parts = vec![StringPart {
+            length_m: bit_depth_m - string.bha_length_m(),
+            buoyed_weight_n_m: string.pipe_mass_per_length_kg_m * g_bf,
+            outer_diameter_m: string.pipe_outer_diameter_m,
+        }];
+        parts.extend(
+            string
+                .bha
+                .iter()
+                .filter(|b| b.length_m > 0.0)
+                .map(|b| StringPart {
+                    length_m: b.length_m,
+                    buoyed_weight_n_m: b.mass_kg / b.length_m * g_bf,
+                    outer_diameter_m: b.outer_diameter_m,
+                }),
+        );
+        parts
+    }
+}
+
 /// The hole the string lies in: its path, the casing shoe and the two friction factors.
 #[derive(Clone, Copy, Debug)]
 pub struct Hole<'a> {

@@ -15,7 +15,7 @@
 use crate::mud::swab::SwabModel;
 use crate::scenario::ScenarioFile;
 use crate::string::torque_drag::{tension_profile, Hole, Motion, StringPart, TensionProfile};
-use crate::well::geometry::{annular_sections, buoyancy_factor};
+use crate::well::geometry::annular_sections;
 use crate::GRAVITY_M_S2;
 use serde::Serialize;
 
@@ -106,27 +106,9 @@ pub struct Drag {
     pub hanging_n: f64,
 }
 
-/// The string with the bit at `bit_depth_m`: drill pipe from the surface down to the BHA,
-/// then the BHA sections, each with its buoyed weight per length.
+/// The string with the bit at `bit_depth_m` ([`StringPart::of_string`]).
 fn string_parts(file: &ScenarioFile, bit_depth_m: f64) -> Vec<StringPart> {
-    let st = &file.string;
-    let g_bf = GRAVITY_M_S2 * buoyancy_factor(file.mud.density_kg_m3, st.steel_density_kg_m3);
-    let mut parts = vec![StringPart {
-        length_m: bit_depth_m - st.bha_length_m(),
-        buoyed_weight_n_m: st.pipe_mass_per_length_kg_m * g_bf,
-        outer_diameter_m: st.pipe_outer_diameter_m,
-    }];
-    parts.extend(
-        st.bha
-            .iter()
-            .filter(|b| b.length_m > 0.0)
-            .map(|b| StringPart {
-                length_m: b.length_m,
-                buoyed_weight_n_m: b.mass_kg / b.length_m * g_bf,
-                outer_diameter_m: b.outer_diameter_m,
-            }),
-    );
-    parts
+    StringPart::of_string(&file.string, file.mud.density_kg_m3, bit_depth_m)
 }
 
 /// The mud's steady drag on the string with the bit at `bit_depth_m` moving at

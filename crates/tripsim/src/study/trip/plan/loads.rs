@@ -151,22 +151,7 @@ fn survey_static_loads(
     use crate::string::torque_drag::{tension_profile, Hole, Motion, StringPart};
     let g = GRAVITY_M_S2;
     let st = &s.string;
-    let g_bf = g * buoyancy_factor(s.mud.density_kg_m3, st.steel_density_kg_m3);
-    let mut parts = vec![StringPart {
-        length_m: bit_depth_m - st.bha_length_m(),
-        buoyed_weight_n_m: st.pipe_mass_per_length_kg_m * g_bf,
-        outer_diameter_m: st.pipe_outer_diameter_m,
-    }];
-    parts.extend(
-        st.bha
-            .iter()
-            .filter(|b| b.length_m > 0.0)
-            .map(|b| StringPart {
-                length_m: b.length_m,
-                buoyed_weight_n_m: b.mass_kg / b.length_m * g_bf,
-                outer_diameter_m: b.outer_diameter_m,
-            }),
-    );
+    let parts = StringPart::of_string(st, s.mud.density_kg_m3, bit_depth_m);
     let scale = if s.friction.kinetic_coefficient > 0.0 {
         friction / s.friction.kinetic_coefficient
     } else {
